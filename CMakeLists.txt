@@ -10,6 +10,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(CAPSIZE_BUILD_TESTS "Build the test suite" ON)
 option(CAPSIZE_BUILD_BENCH "Build the benchmarks" ON)
+option(CAPSIZE_BUILD_SLOW_TESTS "Build the slow validation tests (label slow)" ON)
+option(CAPSIZE_UNITY_BUILD "Compile the library in batches of sources (a clean build in about half the CPU time)" ON)
 option(CAPSIZE_WERROR "Treat warnings in capsize's own code as errors" OFF)
 
 include(GNUInstallDirs)

@@ -22,6 +22,18 @@ target_link_libraries(capsize_lib PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohman
 target_compile_definitions(capsize_lib PRIVATE CAPSIZE_VERSION="${PROJECT_VERSION}")
 target_compile_features(capsize_lib PUBLIC cxx_std_20)
 capsize_set_warnings(capsize_lib)
+# Unity batches: most of a translation unit's time is spent in the same headers (Eigen, fmt,
+# nlohmann-json, yaml-cpp), so compiling 8 sources at once halves the library's CPU time on a
+# clean build (measured: docs/architecture.md, "Build time"). Sources therefore must not share
+# names in anonymous namespaces within a module. The CFD sources stay separate: the PETSc
+# solver files are large on their own and each keeps its own PETSc error-check helper.
+# -DCAPSIZE_UNITY_BUILD=OFF for quicker incremental builds while editing the library.
+if(CAPSIZE_UNITY_BUILD)
+  set_target_properties(capsize_lib PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  set(capsize_cfd_sources ${CAPSIZE_LIB_SOURCES})
+  list(FILTER capsize_cfd_sources INCLUDE REGEX "/src/cfd/")
+  set_source_files_properties(${capsize_cfd_sources} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 
 if(CAPSIZE_WITH_CFD)
   # PETSc and MPI by their library paths (not pkg-config's imported target): the installed package

@@ -56,7 +56,9 @@ capsize_add_test_tier(capsize_validation_tests "validation" ${validation_sources
 # this tier only; AddressSanitizer's other checks and UBSan stay on.
 set(CAPSIZE_TIER_PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 capsize_add_test_tier(capsize_cfd_validation_tests "validation" ${cfd_validation_sources})
-capsize_add_test_tier(capsize_slow_tests "validation;slow" ${slow_sources})  # (the slow CFD runs: leak detection off too)
+if(CAPSIZE_BUILD_SLOW_TESTS)  # off in the sanitizer preset, which never runs them
+  capsize_add_test_tier(capsize_slow_tests "validation;slow" ${slow_sources})  # (the slow CFD runs: leak detection off too)
+endif()
 unset(CAPSIZE_TIER_PROPERTIES)
 capsize_add_test_tier(capsize_regression_tests "regression" ${regression_sources})
 

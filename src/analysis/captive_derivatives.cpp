@@ -10,13 +10,13 @@
 #include <fmt/ranges.h>
 
 #include "capsize/analysis/least_squares.hpp"
+#include "capsize/core/conventions.hpp"
 #include "capsize/core/error.hpp"
+#include "capsize/io/json_number.hpp"
 
 namespace capsize::analysis {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// One term of a fit: the derivative it gives and the powers of v, r, phi it multiplies.
 struct Term {
@@ -507,12 +507,6 @@ CaptiveResult fit_captive(const io::TimeSeries& data, const CaptiveOptions& o) {
   return result;
 }
 
-namespace {
-
-nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
-
-}  // namespace
-
 nlohmann::json to_json(const CaptiveResult& r) {
   const auto& o = r.options;
   nlohmann::json inputs = {{"test", to_string(o.test)}, {"length", o.length}, {"draft", o.draft}, {"mass", o.mass},
@@ -536,10 +530,10 @@ nlohmann::json to_json(const CaptiveResult& r) {
     nlohmann::json dim = nlohmann::json::object(), prime = nlohmann::json::object(), se = nlohmann::json::object(),
                    pse = nlohmann::json::object(), units = nlohmann::json::object();
     for (const auto& d : s.derivatives) {
-      dim[d.name] = number_or_null(d.value);
-      prime[d.name] = number_or_null(d.prime);
-      se[d.name] = number_or_null(d.standard_error);
-      pse[d.name] = number_or_null(d.prime_standard_error);
+      dim[d.name] = io::number_or_null(d.value);
+      prime[d.name] = io::number_or_null(d.prime);
+      se[d.name] = io::number_or_null(d.standard_error);
+      pse[d.name] = io::number_or_null(d.prime_standard_error);
       units[d.name] = d.unit;
     }
     nlohmann::json fits = nlohmann::json::array();
@@ -563,7 +557,7 @@ nlohmann::json to_json(const CaptiveResult& r) {
     nlohmann::json c = nlohmann::json::array(), e = nlohmann::json::array();
     for (std::size_t k = 0; k < r.resistance->coefficients.size(); ++k) {
       c.push_back(r.resistance->coefficients[k]);
-      e.push_back(number_or_null(r.resistance->standard_errors[k]));
+      e.push_back(io::number_or_null(r.resistance->standard_errors[k]));
     }
     doc["resistance_polynomial"] = {{"variable", "fr"}, {"form", "X_star = sum_k c_k fr^k [N]"}, {"coefficients", c},
                                     {"stderr", e}, {"residual_rms", r.resistance->residual_rms}};

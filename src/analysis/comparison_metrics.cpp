@@ -6,17 +6,11 @@
 
 #include <fmt/format.h>
 
+#include "capsize/core/conventions.hpp"
 #include "capsize/core/error.hpp"
+#include "capsize/io/json_number.hpp"
 
 namespace capsize::analysis {
-
-namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
-
-}  // namespace
 
 std::string ComparisonOptions::validate() const {
   if (range < 0.0) return "the data range DR must be >= 0 (0: max D - min D)";
@@ -123,20 +117,20 @@ ComparisonResult compare_values(std::span<const double> d, std::span<const doubl
 nlohmann::json to_json(const ComparisonResult& r) {
   nlohmann::json points = nlohmann::json::array();
   for (const auto& p : r.points) {
-    points.push_back({{"x", p.x}, {"D", p.d}, {"S", p.s}, {"E", p.e}, {"E_pct_D", number_or_null(p.e_pct_d)},
-                      {"E_pct_DR", number_or_null(p.e_pct_dr)}});
+    points.push_back({{"x", p.x}, {"D", p.d}, {"S", p.s}, {"E", p.e}, {"E_pct_D", io::number_or_null(p.e_pct_d)},
+                      {"E_pct_DR", io::number_or_null(p.e_pct_dr)}});
   }
   return {{"points_compared", r.points.size()},
           {"points_dropped", r.dropped},
           {"points_with_zero_D", r.zero_d},
           {"DR", r.data_range},
           {"reference", r.reference},
-          {"E_ave_pct_D", number_or_null(r.mean_abs_e_pct_d)},
-          {"E_ave_pct_DR", number_or_null(r.mean_abs_e_pct_dr)},
-          {"E_ave_RSS_pct_D", number_or_null(r.rss_e_pct_d)},
-          {"E_RSS_pct_reference", number_or_null(r.rss_e_pct_reference)},
-          {"max_E_pct_D", {{"value", number_or_null(r.max_e_pct_d)}, {"x", number_or_null(r.max_e_pct_d_at)}}},
-          {"max_E_pct_DR", {{"value", number_or_null(r.max_e_pct_dr)}, {"x", number_or_null(r.max_e_pct_dr_at)}}},
+          {"E_ave_pct_D", io::number_or_null(r.mean_abs_e_pct_d)},
+          {"E_ave_pct_DR", io::number_or_null(r.mean_abs_e_pct_dr)},
+          {"E_ave_RSS_pct_D", io::number_or_null(r.rss_e_pct_d)},
+          {"E_RSS_pct_reference", io::number_or_null(r.rss_e_pct_reference)},
+          {"max_E_pct_D", {{"value", io::number_or_null(r.max_e_pct_d)}, {"x", io::number_or_null(r.max_e_pct_d_at)}}},
+          {"max_E_pct_DR", {{"value", io::number_or_null(r.max_e_pct_dr)}, {"x", io::number_or_null(r.max_e_pct_dr_at)}}},
           {"points", points}};
 }
 

@@ -6,17 +6,11 @@
 
 #include <fmt/format.h>
 
+#include "capsize/core/conventions.hpp"
 #include "capsize/core/error.hpp"
+#include "capsize/io/json_number.hpp"
 
 namespace capsize::analysis {
-
-namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
-
-}  // namespace
 
 std::string to_string(Convergence c) {
   switch (c) {
@@ -103,18 +97,18 @@ nlohmann::json to_json(const GridVerification& g) {
       {"inputs", {{"S1", g.s1}, {"S2", g.s2}, {"S3", g.s3}, {"ratio", g.options.ratio}, {"theoretical_order", g.options.theoretical_order}}},
       {"epsilon21", g.epsilon21},
       {"epsilon32", g.epsilon32},
-      {"R_G", number_or_null(g.convergence_ratio)},
+      {"R_G", io::number_or_null(g.convergence_ratio)},
       {"convergence", to_string(g.convergence)},
-      {"p_G", number_or_null(g.order)},
-      {"C_G", number_or_null(g.correction_factor)},
-      {"delta_RE", number_or_null(g.richardson_error)},
-      {"richardson_solution", number_or_null(g.richardson_solution)},
-      {"U_G", number_or_null(g.uncertainty)},
-      {"U_G_pct_S1", number_or_null(g.s1 != 0.0 ? 100.0 * g.uncertainty / std::abs(g.s1) : kNaN)},
-      {"U_G_pct_S2", number_or_null(g.s2 != 0.0 ? 100.0 * g.uncertainty / std::abs(g.s2) : kNaN)},
-      {"correction", number_or_null(g.corrected_error)},
-      {"corrected_solution", number_or_null(g.corrected_solution)},
-      {"U_GC", number_or_null(g.corrected_uncertainty)}};
+      {"p_G", io::number_or_null(g.order)},
+      {"C_G", io::number_or_null(g.correction_factor)},
+      {"delta_RE", io::number_or_null(g.richardson_error)},
+      {"richardson_solution", io::number_or_null(g.richardson_solution)},
+      {"U_G", io::number_or_null(g.uncertainty)},
+      {"U_G_pct_S1", io::number_or_null(g.s1 != 0.0 ? 100.0 * g.uncertainty / std::abs(g.s1) : kNaN)},
+      {"U_G_pct_S2", io::number_or_null(g.s2 != 0.0 ? 100.0 * g.uncertainty / std::abs(g.s2) : kNaN)},
+      {"correction", io::number_or_null(g.corrected_error)},
+      {"corrected_solution", io::number_or_null(g.corrected_solution)},
+      {"U_GC", io::number_or_null(g.corrected_uncertainty)}};
   if (g.convergence == Convergence::divergent) {
     doc["note"] = "divergent: |R_G| > 1, the solutions do not converge with refinement and no uncertainty can be estimated";
   }
@@ -163,9 +157,9 @@ nlohmann::json to_json(const GridCurveVerification& c) {
   return {{"points", points},
           {"divergent_points", c.divergent},
           {"DR_S2", c.data_range_s2},
-          {"U_G_ave_pct_S2", number_or_null(c.mean_u_pct_s2)},
-          {"U_G_ave_pct_DR", number_or_null(c.mean_u_pct_dr)},
-          {"U_G_ave_RSS_pct_S2", number_or_null(c.rss_u_pct_s2)}};
+          {"U_G_ave_pct_S2", io::number_or_null(c.mean_u_pct_s2)},
+          {"U_G_ave_pct_DR", io::number_or_null(c.mean_u_pct_dr)},
+          {"U_G_ave_RSS_pct_S2", io::number_or_null(c.rss_u_pct_s2)}};
 }
 
 }  // namespace capsize::analysis

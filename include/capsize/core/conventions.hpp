@@ -6,6 +6,8 @@
 // Encounter frequency omega_e = omega + (omega^2 / g) U cos(mu)  (Eq. 2.47, 4.1; deep water).
 #pragma once
 
+#include <limits>
+
 namespace capsize {
 
 /// Standard gravity used unless a file says otherwise [m/s^2]. The thesis uses 9.81.
@@ -18,6 +20,8 @@ inline constexpr double kSeaWaterDensity = 1025.0;
 inline constexpr double kFreshWaterViscosity = 1.14e-6;
 
 inline constexpr double kPi = 3.14159265358979323846;
+/// A result that is not defined for the input (written as null in JSON: io/json_number.hpp).
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
 constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
