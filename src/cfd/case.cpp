@@ -22,10 +22,11 @@ std::shared_ptr<Schema> fluid_schema(const std::string& name, const std::string&
 }
 
 std::shared_ptr<Schema> build_case_schema() {
-  auto domain = std::make_shared<Schema>("domain", "The box, axis-aligned; the vertical axis is the last (y), gravity along -y.");
-  domain->add("lower", ValueType::sequence).required().elements(ValueType::number).at_least_items(2).unit("m").doc("[x, y] of the lower corner");
-  domain->add("upper", ValueType::sequence).required().elements(ValueType::number).at_least_items(2).unit("m").doc("[x, y] of the upper corner");
-  domain->add("cells", ValueType::sequence).required().elements(ValueType::integer).at_least_items(2).doc("[nx, ny] uniform cells per axis (2D; 3D is not yet implemented)");
+  auto domain = std::make_shared<Schema>("domain", "The box, axis-aligned; y is vertical (gravity along -y), z (3D) the horizontal span.");
+  domain->add("lower", ValueType::sequence).required().elements(ValueType::number).at_least_items(2).unit("m").doc("[x, y] or [x, y, z] of the lower corner");
+  domain->add("upper", ValueType::sequence).required().elements(ValueType::number).at_least_items(2).unit("m").doc("[x, y] or [x, y, z] of the upper corner");
+  domain->add("cells", ValueType::sequence).required().elements(ValueType::integer).at_least_items(2)
+      .doc("[nx, ny] (2D) or [nx, ny, nz] (3D; nz = 1 is 2D) uniform cells per axis");
 
   auto fluids = std::make_shared<Schema>("fluids", "The two phases. Defaults: water and air at 20 C.");
   fluids->add("water", ValueType::mapping).of(fluid_schema("water", "998.2", "1.002e-3")).doc("the heavy phase (level set > 0)");
@@ -33,18 +34,22 @@ std::shared_ptr<Schema> build_case_schema() {
 
   auto surface = std::make_shared<Schema>("initial surface", "The free surface at t = 0; the fluid starts at rest.");
   surface->add("type", ValueType::string).required().one_of({"flat", "column", "standing_wave"})
-      .doc("flat: y = level; column: a water column in the lower-left corner (dam break); standing_wave: y = level + amplitude cos(mode pi x / L)");
+      .doc("flat: y = level; column: a water column in the lower-left corner (dam break); standing_wave: y = level + amplitude cos(mode pi x / Lx) cos(mode_z pi z / Lz)");
   surface->add("level", ValueType::number).unit("m").doc("flat, standing_wave: still-water level");
   surface->add("width", ValueType::number).unit("m").positive().doc("column: width from the x- wall");
   surface->add("height", ValueType::number).unit("m").positive().doc("column: height from the bottom");
   surface->add("amplitude", ValueType::number).unit("m").doc("standing_wave: amplitude at x-");
   surface->add("mode", ValueType::integer).at_least(1).default_value("1").doc("standing_wave: half wavelengths across the box");
+  surface->add("mode_z", ValueType::integer).non_negative().default_value("0").doc("standing_wave, 3D: half wavelengths across z (0: uniform in z)");
 
   auto walls = std::make_shared<Schema>("walls", "Condition per side: slip wall (no shear), no-slip wall or symmetry plane. "
                                        "Waves come in and go out through relaxation zones in front of the x- and x+ sides (section waves); "
                                        "wave-inlet (x_lower only, with waves) also gives the side the target wave's velocity.");
   for (const char* side : {"x_lower", "x_upper", "y_lower", "y_upper"}) {
     walls->add(side, ValueType::string).one_of({"slip", "no-slip", "symmetry", "wave-inlet"}).default_value("slip").doc(std::string("side ") + side);
+  }
+  for (const char* side : {"z_lower", "z_upper"}) {
+    walls->add(side, ValueType::string).one_of({"slip", "no-slip", "symmetry"}).default_value("slip").doc(std::string("side ") + side + " (3D)");
   }
 
   auto time = std::make_shared<Schema>("time", "Time control: the step adapts to the Courant number.");
@@ -60,6 +65,7 @@ std::shared_ptr<Schema> build_case_schema() {
 
   auto output = std::make_shared<Schema>("output", "What the run writes into --out.");
   output->add("probes", ValueType::sequence).elements(ValueType::number).unit("m").doc("x of free-surface elevation probes (probes.csv)");
+  output->add("probes_z", ValueType::sequence).elements(ValueType::number).unit("m").doc("3D: z of each probe, one per probe (default: mid-span)");
   output->add("front", ValueType::boolean).default_value("false").doc("write front.csv: the surge front along the bottom, from the x- wall");
   output->add("sample_interval", ValueType::number).unit("s").non_negative().default_value("0").doc("time between CSV rows; 0 = every step");
   output->add("vtk_interval", ValueType::number).unit("s").non_negative().default_value("0")
@@ -111,8 +117,22 @@ std::string CaseOptions::validate() const {
     if (!(upper[a] > lower[a])) return fmt::format("{}: domain: upper[{}] must exceed lower[{}]", where, a, a);
     if (cells[a] < 8) return fmt::format("{}: domain.cells[{}] = {}: at least 8 cells per axis are needed", where, a, cells[a]);
   }
-  const double h = std::max(dx(), dy());
-  const double ratio = std::max(dx(), dy()) / std::min(dx(), dy());
+  if (three_d()) {
+    if (!(z_upper > z_lower)) return fmt::format("{}: domain: upper[2] must exceed lower[2]", where);
+    if (!bodies.empty())
+      return fmt::format("{}: bodies: rigid bodies are 2D only for now; a 3D case (domain.cells[2] = {}) cannot have bodies", where, cells_z);
+    if (!probes_z.empty() && probes_z.size() != probes.size())
+      return fmt::format("{}: output.probes_z: {} values for {} probes; give one z per probe", where, probes_z.size(), probes.size());
+    for (const double z : probes_z) {
+      if (!(z > z_lower && z < z_upper)) return fmt::format("{}: output.probes_z: z = {} m is outside the domain", where, z);
+    }
+  } else if (cells_z < 1) {
+    return fmt::format("{}: domain.cells[2] = {}: at least 1", where, cells_z);
+  } else if (mode_z != 0 || !probes_z.empty()) {
+    return fmt::format("{}: initial_surface.mode_z / output.probes_z need a 3D domain (three values in domain.cells, the last > 1)", where);
+  }
+  const double h = three_d() ? std::max({dx(), dy(), dz()}) : std::max(dx(), dy());
+  const double ratio = h / (three_d() ? std::min({dx(), dy(), dz()}) : std::min(dx(), dy()));
   if (ratio > 4.0) return fmt::format("{}: domain: cell aspect ratio {:.3g} > 4 is not supported", where, ratio);
   if (!(water.density > air.density)) return fmt::format("{}: fluids: water must be denser than air", where);
   if (!(cfl > 0.0 && cfl <= 1.0)) return fmt::format("{}: time.cfl = {} must be in (0, 1]", where, cfl);
@@ -168,8 +188,15 @@ CaseOptions case_from_node(const YAML::Node& root, const std::string& file) {
     c.upper[a] = d["upper"][a].as<double>();
     c.cells[a] = d["cells"][a].as<int>();
   }
-  if (d["lower"].size() != 2 || d["upper"].size() != 2 || d["cells"].size() != 2) {
-    throw InputError(fmt::format("{}:{}: domain: 3D cases are not yet implemented: give two values per key (x, y)", file, d.Mark().line + 1));
+  const std::size_t axes = d["cells"].size();
+  if ((axes != 2 && axes != 3) || d["lower"].size() != axes || d["upper"].size() != axes) {
+    throw InputError(fmt::format("{}:{}: domain: give two values (x, y) or three (x, y, z) in each of lower, upper and cells",
+                                 file, d.Mark().line + 1));
+  }
+  if (axes == 3) {
+    c.z_lower = d["lower"][2].as<double>();
+    c.z_upper = d["upper"][2].as<double>();
+    c.cells_z = d["cells"][2].as<int>();
   }
   if (const auto f = root["fluids"]) {
     if (f["water"]) { c.water.density = f["water"]["density"].as<double>(c.water.density); c.water.viscosity = f["water"]["viscosity"].as<double>(c.water.viscosity); }
@@ -190,10 +217,12 @@ CaseOptions case_from_node(const YAML::Node& root, const std::string& file) {
     if (c.surface == Surface::standing_wave) {
       c.amplitude = need("amplitude");
       c.mode = s["mode"].as<int>(1);
+      c.mode_z = s["mode_z"].as<int>(0);
     }
   }
   if (const auto w = root["walls"]) {
     c.walls = {wall_of(w["x_lower"]), wall_of(w["x_upper"]), wall_of(w["y_lower"]), wall_of(w["y_upper"])};
+    c.walls_z = {wall_of(w["z_lower"]), wall_of(w["z_upper"])};
   }
   if (const auto w = root["waves"]) c.waves = waves_from_node(w);
   const auto t = root["time"];
@@ -208,6 +237,7 @@ CaseOptions case_from_node(const YAML::Node& root, const std::string& file) {
   }
   if (const auto o = root["output"]) {
     if (o["probes"]) for (const auto& p : o["probes"]) c.probes.push_back(p.as<double>());
+    if (o["probes_z"]) for (const auto& p : o["probes_z"]) c.probes_z.push_back(p.as<double>());
     c.front = o["front"].as<bool>(false);
     c.sample_interval = o["sample_interval"].as<double>(0.0);
     c.vtk_interval = o["vtk_interval"].as<double>(0.0);
@@ -222,9 +252,10 @@ CaseOptions load_case(const std::string& path) { return case_from_node(config::l
 
 nlohmann::json to_json(const CaseOptions& c) {
   const char* surfaces[] = {"flat", "column", "standing_wave"};
+  auto wall_name = [](Wall w) { return w == Wall::slip ? "slip" : w == Wall::no_slip ? "no-slip" : w == Wall::symmetry ? "symmetry" : "wave-inlet"; };
   nlohmann::json walls = nlohmann::json::array();
-  for (const auto w : c.walls) walls.push_back(w == Wall::slip ? "slip" : w == Wall::no_slip ? "no-slip" : w == Wall::symmetry ? "symmetry" : "wave-inlet");
-  return {{"name", c.name},
+  for (const auto w : c.walls) walls.push_back(wall_name(w));
+  nlohmann::json out = {{"name", c.name},
           {"file", c.file},
           {"lower_m", c.lower},
           {"upper_m", c.upper},
@@ -253,6 +284,11 @@ nlohmann::json to_json(const CaseOptions& c) {
           {"vtk_interval_s", c.vtk_interval},
           {"checkpoint_interval_s", c.checkpoint_interval},
           {"bodies", bodies_json(c)}};
+  if (c.three_d()) {
+    out["z"] = {{"lower_m", c.z_lower}, {"upper_m", c.z_upper}, {"cells", c.cells_z}, {"mode_z", c.mode_z},
+                {"walls_z_lower_z_upper", {wall_name(c.walls_z[0]), wall_name(c.walls_z[1])}}, {"probes_z_m", c.probes_z}};
+  }
+  return out;
 }
 
 }  // namespace capsize::cfd

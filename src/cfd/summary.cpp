@@ -10,19 +10,23 @@ namespace capsize::cfd {
 nlohmann::json to_json(const RunSummary& s) {
   nlohmann::json files = nlohmann::json::array();
   for (const auto& f : s.files) files.push_back(f.string());
-  return {{"steps", s.steps},
+  nlohmann::json out = {{"steps", s.steps},
           {"time_s", s.time},
           {"wall_seconds", s.wall_seconds},
           {"cells", s.cells},
           {"ranks", s.ranks},
           {"cell_updates_per_second", s.cell_updates_per_second},
-          {"water_volume_initial_m2", s.water_volume_initial},
-          {"water_volume_final_m2", s.water_volume_final},
           {"mass_drift", s.mass_drift},
           {"max_speed_final_m_s", s.max_speed_final},
           {"max_divergence_final_1_s", s.max_divergence_final},
           {"mean_pressure_iterations", s.mean_pressure_iterations},
           {"files", files}};
+  // per unit span in 2D (m^2), a volume in 3D (m^3)
+  const char* unit = s.dimensions == 3 ? "m3" : "m2";
+  out[fmt::format("water_volume_initial_{}", unit)] = s.water_volume_initial;
+  out[fmt::format("water_volume_final_{}", unit)] = s.water_volume_final;
+  if (s.dimensions == 3) out["dimensions"] = 3;
+  return out;
 }
 
 #ifndef CAPSIZE_HAS_CFD

@@ -1,6 +1,6 @@
 # capsize cfd: help, bad case files (exit 2), and a short run of the still-water example.
 capsize_cli_test(cfd_help 0 "run" out cfd --help)
-foreach(example dambreak-2d sloshing-2d still-water-2d wave-tank-2d)
+foreach(example dambreak-2d sloshing-2d still-water-2d wave-tank-2d sloshing-3d)
   capsize_cli_test(cfd_validate_${example} 0 "ok" out validate ${PROJECT_SOURCE_DIR}/examples/cfd/${example}.yaml)
 endforeach()
 capsize_cli_test(cfd_surface_outside 2 "free surface .* lies outside the domain" err
@@ -65,9 +65,42 @@ if(CAPSIZE_WITH_CFD)
   set_tests_properties(cli.cfd_roll_decay_motions PROPERTIES LABELS "cli;unit" TIMEOUT 600)
 endif()
 
+# 3D (the sloshing-3d example at half resolution): a JSON run, 1 vs 2 ranks, checkpoint + --resume;
+# bodies are 2D only, a 3D case with one is refused.
+capsize_cli_test(cfd_body_3d 2 "bodies are 2D only" err cfd run ${data}/cfd/body-3d.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cfd-bad)
+file(READ ${PROJECT_SOURCE_DIR}/examples/cfd/sloshing-3d.yaml sloshing3d_text)
+string(REPLACE "cells: [20, 15, 20]" "cells: [10, 8, 10]" sloshing3d_text "${sloshing3d_text}")
+set(sloshing3d_output "output: {probes: [0.0125, 0.4875], probes_z: [0.0125, 0.0125]}")
+if(CAPSIZE_WITH_CFD)
+  string(REPLACE "end: 1.2" "end: 0.2" sloshing3d_short "${sloshing3d_text}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sloshing-3d-short.yaml "${sloshing3d_short}")
+  capsize_cli_test(cfd_run_sloshing_3d 0 "\"water_volume_final_m3\"" json
+                   cfd run --json ${CMAKE_CURRENT_BINARY_DIR}/sloshing-3d-short.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cfd-sloshing-3d)
+  string(REPLACE "${sloshing3d_output}" "output: {probes: [0.0125, 0.4875], probes_z: [0.0125, 0.0125], checkpoint_interval: 0.2}"
+         resume3d_text "${sloshing3d_text}")
+  string(REPLACE "end: 1.2" "end: 0.6" resume3d_full "${resume3d_text}")
+  string(REPLACE "end: 1.2" "end: 0.3" resume3d_part "${resume3d_text}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/resume-3d-full.yaml "${resume3d_full}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/resume-3d-part.yaml "${resume3d_part}")
+  add_test(NAME cli.cfd_resume_3d
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cfd_resume.sh $<TARGET_FILE:capsize> ${CMAKE_CURRENT_BINARY_DIR}/resume-3d-full.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/resume-3d-part.yaml ${CMAKE_CURRENT_BINARY_DIR}/cfd-resume-3d)
+  set_tests_properties(cli.cfd_resume_3d PROPERTIES LABELS "cli;unit" TIMEOUT 300)
+endif()
+if(CAPSIZE_WITH_CFD AND MPIEXEC_EXECUTABLE)
+  string(REPLACE "end: 1.2" "end: 0.2" mpi3d_text "${sloshing3d_text}")
+  string(REPLACE "${sloshing3d_output}" "output: {probes: [0.0125, 0.4875], probes_z: [0.0125, 0.0125], vtk_interval: 0.1}"
+         mpi3d_text "${mpi3d_text}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sloshing-3d-mpi.yaml "${mpi3d_text}")
+  add_test(NAME cli.cfd_mpi_two_ranks_3d
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cfd_mpi.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:capsize>
+                   ${CMAKE_CURRENT_BINARY_DIR}/sloshing-3d-mpi.yaml ${CMAKE_CURRENT_BINARY_DIR}/cfd-mpi-3d)
+  set_tests_properties(cli.cfd_mpi_two_ranks_3d PROPERTIES LABELS "cli;unit;mpi" TIMEOUT 300)
+endif()
+
 # OpenMPI leaks at MPI_Finalize (see tests/CMakeLists.txt): no leak detection for the runs.
 foreach(t cli.cfd_run_still_water cli.cfd_mpi_two_ranks cli.cfd_resume cli.cfd_resume_without_checkpoint
-          cli.cfd_roll_decay_motions)
+          cli.cfd_roll_decay_motions cli.cfd_run_sloshing_3d cli.cfd_resume_3d cli.cfd_mpi_two_ranks_3d)
   if(TEST ${t})
     set_tests_properties(${t} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()

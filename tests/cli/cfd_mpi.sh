@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # MPI check of issue 8: a 2-rank run reproduces the 1-rank run to solver tolerance.
 # Usage: cfd_mpi.sh MPIEXEC CAPSIZE CASE WORKDIR. Runs the case on 1 and on 2 ranks and compares
-# every probe elevation row by row: max difference < 1e-8 m; and the VTK fields at t = 0.6 s. Why: the pressure CG stops at a
+# every probe elevation row by row: max difference < 1e-8 m; and the third VTK field file (2D: t = 0.6 s). Why: the pressure CG stops at a
 # relative residual of 1e-9 and the AMG preconditioner differs with the decomposition, so the
 # runs differ at that level (measured 5e-11 m); a ghost-exchange or boundary error on the rank
 # interface gives differences of the order of the wave amplitude (1e-2 m).

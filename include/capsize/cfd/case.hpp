@@ -5,9 +5,10 @@
 // axes with a level-set free surface), with two departures in this first part: both phases are
 // solved (two-phase, real density and viscosity ratios; CFDShip-Iowa solves water only), and
 // there is no turbulence model (laminar; the thesis's BKW model of Eq. 3.6-3.12 is not here).
-// Waves: generation and absorption by relaxation zones (cfd/wave_maker.hpp). Not yet: 3D runs
-// (the schema accepts only 2 axes), stretched grids, velocity inlet / pressure outlet, ship bodies. Units SI: m, s, kg/m^3, Pa s. The vertical axis is the last (y in 2D); gravity
-// points along -y.
+// Waves: generation and absorption by relaxation zones (cfd/wave_maker.hpp). 2D or 3D: a third
+// value in domain.lower/upper/cells adds the span-wise horizontal axis z (3D when its cell count
+// is above 1); y stays vertical in both, gravity along -y. Not yet: stretched grids, velocity
+// inlet / pressure outlet, bodies in 3D, ship bodies. Units SI: m, s, kg/m^3, Pa s.
 #pragma once
 
 #include <array>
@@ -36,7 +37,7 @@ enum class Wall { slip, no_slip, symmetry, wave_inlet };
 enum class Surface {
   flat,           ///< y = level
   column,         ///< water in [x_lower, x_lower + width] x [y_lower, y_lower + height] (dam break)
-  standing_wave,  ///< y = level + amplitude cos(mode pi (x - x_lower) / L)
+  standing_wave,  ///< y = level + amplitude cos(mode pi (x - x_lower) / Lx) cos(mode_z pi (z - z_lower) / Lz)
 };
 
 struct Fluid {
@@ -51,6 +52,9 @@ struct CaseOptions {
   std::array<double, 2> lower{0.0, 0.0};  ///< box corner, m
   std::array<double, 2> upper{1.0, 1.0};  ///< m
   std::array<int, 2> cells{32, 32};       ///< uniform cells per axis
+  /// The span-wise axis z (horizontal; 3D runs): extent and cells; cells_z = 1 is a 2D case.
+  double z_lower = 0.0, z_upper = 1.0;  ///< m
+  int cells_z = 1;
 
   Fluid water{998.2, 1.002e-3};
   Fluid air{1.204, 1.81e-5};
@@ -62,9 +66,12 @@ struct CaseOptions {
   double height = 0.0;      ///< column: m
   double amplitude = 0.0;   ///< standing wave: m
   int mode = 1;             ///< standing wave: number of half wavelengths across the box
+  int mode_z = 0;           ///< standing wave, 3D: half wavelengths across z (0: uniform in z)
 
   /// Walls in the order x-, x+, y- (bottom), y+ (top).
   std::array<Wall, 4> walls{Wall::slip, Wall::slip, Wall::slip, Wall::slip};
+  /// 3D: walls z- and z+ (slip, no-slip or symmetry).
+  std::array<Wall, 2> walls_z{Wall::slip, Wall::slip};
 
   double end_time = 1.0;     ///< s
   double cfl = 0.5;          ///< Courant number of the adaptive step (convection, viscosity, gravity)
@@ -77,6 +84,7 @@ struct CaseOptions {
   WaveOptions waves;  ///< relaxation-zone wave generation/absorption (waves.enabled = false: none)
 
   std::vector<double> probes;  ///< x of free-surface elevation probes, m
+  std::vector<double> probes_z;  ///< 3D: z of each probe, m (empty: mid-span)
   bool front = false;          ///< write front.csv (surge-front position along the bottom)
   double sample_interval = 0.0;  ///< s between rows of the CSV outputs; 0 = every step
   double vtk_interval = 0.0;     ///< s between VTK field files (vtk/fields_NNNN.vtk); 0 = none
@@ -88,6 +96,10 @@ struct CaseOptions {
   std::string validate() const;
   double dx() const { return (upper[0] - lower[0]) / cells[0]; }
   double dy() const { return (upper[1] - lower[1]) / cells[1]; }
+  double dz() const { return (z_upper - z_lower) / cells_z; }
+  bool three_d() const { return cells_z > 1; }
+  /// The z of probe k (3D): probes_z[k], or mid-span when none are given.
+  double probe_z(std::size_t k) const { return k < probes_z.size() ? probes_z[k] : 0.5 * (z_lower + z_upper); }
 };
 
 /// The schema of `kind: cfd-case` (also listed by study/documents.cpp).

@@ -1,4 +1,4 @@
-// The two-phase Navier-Stokes solver on a 2D Cartesian staggered (MAC) grid, parallel through
+// The two-phase Navier-Stokes solver on a 2D or 3D Cartesian staggered (MAC) grid, parallel through
 // PETSc: DMDA for the domain decomposition and the ghost exchange, KSP (CG preconditioned by
 // PETSc GAMG or hypre BoomerAMG) for the variable-coefficient pressure Poisson equation.
 //
@@ -48,9 +48,10 @@ struct RunSummary {
   double wall_seconds = 0.0;
   long cells = 0;
   int ranks = 1;
+  int dimensions = 2;          ///< 2 or 3 (domain.cells[2] > 1)
   bool root = true;            ///< this process is rank 0 (the one that writes and prints)
   double cell_updates_per_second = 0.0;  ///< cells * steps / wall time (all ranks together)
-  double water_volume_initial = 0.0;     ///< m^2 per unit span (2D), from sub-cell sampling of phi
+  double water_volume_initial = 0.0;     ///< m^2 per unit span (2D) or m^3 (3D), from sub-cell sampling of phi
   double water_volume_final = 0.0;
   double mass_drift = 0.0;               ///< |V_final - V_initial| / V_initial
   double max_speed_final = 0.0;          ///< m/s, over the whole box

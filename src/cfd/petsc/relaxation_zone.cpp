@@ -82,4 +82,69 @@ void RelaxationZones::set_inlet(PetscScalar** pu, PetscInt xs, PetscInt ys, Pets
   }
 }
 
+void RelaxationZones::apply(DM da, Vec u, Vec v, Vec w, Vec phi, double t) const {
+  if (!wave_) return;
+  PetscInt xs = 0, ys = 0, zs = 0, xm = 0, ym = 0, zm = 0;
+  check(DMDAGetCorners(da, &xs, &ys, &zs, &xm, &ym, &zm), "DMDAGetCorners");
+  const double dx = c_.dx(), dy = c_.dy();
+  const double in_end = c_.lower[0] + c_.waves.inlet_zone;
+  PetscScalar ***pu = nullptr, ***pv = nullptr, ***pw = nullptr, ***pf = nullptr;
+  check(DMDAVecGetArray(da, u, &pu), "DMDAVecGetArray(u)");
+  check(DMDAVecGetArray(da, v, &pv), "DMDAVecGetArray(v)");
+  check(DMDAVecGetArray(da, w, &pw), "DMDAVecGetArray(w)");
+  check(DMDAVecGetArray(da, phi, &pf), "DMDAVecGetArray(phi)");
+  for (PetscInt i = xs; i < xs + xm; ++i) {
+    const double xface = c_.lower[0] + static_cast<double>(i) * dx, xcell = xface + 0.5 * dx;
+    const double wf = target_weight(xface), wc = target_weight(xcell);
+    if (wf <= 0.0 && wc <= 0.0) continue;
+    const bool face_generates = xface < in_end, cell_generates = xcell < in_end;
+    for (PetscInt j = ys; j < ys + ym; ++j) {
+      const double ycell = c_.lower[1] + (static_cast<double>(j) + 0.5) * dy, yface = ycell - 0.5 * dy;
+      const double tu = face_generates ? wave_->u(xface, ycell, t) : 0.0, tv = cell_generates ? wave_->v(xcell, yface, t) : 0.0;
+      const double tphi = c_.level + (cell_generates ? wave_->elevation(xcell, t) : 0.0) - ycell;
+      for (PetscInt k = zs; k < zs + zm; ++k) {
+        if (i > 0 && wf > 0.0) pu[k][j][i] += wf * (tu - pu[k][j][i]);
+        if (wc > 0.0) {
+          if (j > 0) pv[k][j][i] += wc * (tv - pv[k][j][i]);
+          if (k > 0) pw[k][j][i] -= wc * pw[k][j][i];
+          pf[k][j][i] += wc * (tphi - pf[k][j][i]);
+        }
+      }
+    }
+  }
+  if (c_.walls[0] == Wall::wave_inlet) set_inlet(pu, xs, ys, zs, ym, zm, t);
+  check(DMDAVecRestoreArray(da, phi, &pf), "DMDAVecRestoreArray(phi)");
+  check(DMDAVecRestoreArray(da, w, &pw), "DMDAVecRestoreArray(w)");
+  check(DMDAVecRestoreArray(da, v, &pv), "DMDAVecRestoreArray(v)");
+  check(DMDAVecRestoreArray(da, u, &pu), "DMDAVecRestoreArray(u)");
+}
+
+// The 3D wave inlet: as the 2D one, per unit span (the wave is uniform in z).
+void RelaxationZones::set_inlet(PetscScalar*** pu, PetscInt xs, PetscInt ys, PetscInt zs, PetscInt ym, PetscInt zm, double t) const {
+  const double dy = c_.dy(), dz = c_.dz(), x = c_.lower[0], surface = c_.level + wave_->elevation(x, t);
+  double flux = 0.0, air = 0.0;
+  if (xs == 0) {
+    for (PetscInt k = zs; k < zs + zm; ++k) {
+      for (PetscInt j = ys; j < ys + ym; ++j) {
+        const double y = c_.lower[1] + (static_cast<double>(j) + 0.5) * dy;
+        if (y < surface) {
+          pu[k][j][0] = wave_->u(x, y, t);
+          flux += pu[k][j][0] * dy * dz;
+        } else {
+          air += dy * dz;
+        }
+      }
+    }
+  }
+  double local[2] = {flux, air}, total[2] = {0.0, 0.0};
+  MPI_Allreduce(local, total, 2, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  if (xs != 0 || total[1] <= 0.0) return;
+  for (PetscInt k = zs; k < zs + zm; ++k) {
+    for (PetscInt j = ys; j < ys + ym; ++j) {
+      const double y = c_.lower[1] + (static_cast<double>(j) + 0.5) * dy;
+      if (y >= surface) pu[k][j][0] = -total[0] / total[1];
+    }
+  }
+}
+
 }  // namespace capsize::cfd

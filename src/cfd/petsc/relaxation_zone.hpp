@@ -5,7 +5,7 @@
 // (phi = level + eta - y) in the generation zone, still water (u = v = 0, phi = level - y) in
 // the absorption zone. chi runs from 0 at the zone's inner edge to 1 at the domain's side.
 // With walls.x_lower = wave-inlet the x- face also gets the target's normal velocity.
-// Used by solver.cpp (one call per step); owns no PETSc objects.
+// Used by solver.cpp and solver3d.cpp (one call per step); owns no PETSc objects.
 #pragma once
 
 #include <petscdmda.h>
@@ -23,11 +23,14 @@ class RelaxationZones {
   bool active() const { return wave_.has_value(); }
   /// Blends the owned values of the global vectors u, v (faces) and phi (centres) at time t.
   void apply(DM da, Vec u, Vec v, Vec phi, double t) const;
+  /// The same on a 3D DMDA (solver3d.cpp): the wave runs along x, uniform in z; w relaxes to 0.
+  void apply(DM da, Vec u, Vec v, Vec w, Vec phi, double t) const;
   /// 1 - alpha at x (0 outside the zones): how strongly the target is imposed per step.
   double target_weight(double x) const;
 
  private:
   void set_inlet(PetscScalar** pu, PetscInt xs, PetscInt ys, PetscInt ym, double t) const;
+  void set_inlet(PetscScalar*** pu, PetscInt xs, PetscInt ys, PetscInt zs, PetscInt ym, PetscInt zm, double t) const;
   const CaseOptions& c_;
   std::optional<TargetWave> wave_;
 };

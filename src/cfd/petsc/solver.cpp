@@ -25,6 +25,7 @@
 #include "capsize/io/atomic_file.hpp"
 #include "immersed_body.hpp"
 #include "relaxation_zone.hpp"
+#include "solver3d.hpp"
 
 namespace capsize::cfd {
 
@@ -962,6 +963,7 @@ RunSummary Simulation::run(const RunOptions& run) {
 RunSummary run_case(const CaseOptions& options, const RunOptions& run) {
   if (const auto problem = options.validate(); !problem.empty()) throw InputError(problem);
   ensure_petsc();
+  if (options.three_d()) return run_case_3d(options, run);
   Simulation sim(options);
   return sim.run(run);
 }

@@ -38,4 +38,36 @@ TEST(CfdCase, RefusesInconsistentCases) {
   EXPECT_NE(c.validate().find("probes"), std::string::npos);
 }
 
+TEST(CfdCase, ThreeDimensionalCase) {
+  const auto c = example("sloshing-3d.yaml");
+  EXPECT_TRUE(c.three_d());
+  EXPECT_EQ(c.cells_z, 20);
+  EXPECT_DOUBLE_EQ(c.z_upper, 0.5);
+  EXPECT_DOUBLE_EQ(c.dz(), 0.025);
+  EXPECT_EQ(c.mode_z, 1);
+  EXPECT_DOUBLE_EQ(c.probe_z(1), 0.0125);
+  EXPECT_FALSE(example("sloshing-2d.yaml").three_d());
+  EXPECT_DOUBLE_EQ(example("sloshing-2d.yaml").probe_z(0), 0.5);  // mid-span of the default z extent
+  EXPECT_EQ(capsize::cfd::to_json(c).at("z").at("cells"), 20);
+}
+
+TEST(CfdCase, RefusesInconsistentThreeDimensionalCases) {
+  auto c = example("sloshing-3d.yaml");
+  c.probes_z = {0.1};
+  EXPECT_NE(c.validate().find("probes_z"), std::string::npos) << c.validate();
+  c = example("sloshing-3d.yaml");
+  c.probes_z = {0.1, 0.7};
+  EXPECT_NE(c.validate().find("outside the domain"), std::string::npos) << c.validate();
+  c = example("sloshing-3d.yaml");
+  c.z_upper = 5.0;  // dz = 0.25 against dx = 0.025
+  EXPECT_NE(c.validate().find("aspect ratio"), std::string::npos) << c.validate();
+  c = example("sloshing-3d.yaml");
+  c.bodies = example("roll-decay-box-2d.yaml").bodies;
+  EXPECT_NE(c.validate().find("2D only"), std::string::npos) << c.validate();
+  c = example("sloshing-2d.yaml");
+  c.mode_z = 1;
+  EXPECT_NE(c.validate().find("3D domain"), std::string::npos) << c.validate();
+  EXPECT_THROW(capsize::cfd::load_case(std::string(CAPSIZE_SOURCE_DIR) + "/tests/data/cfd/body-3d.yaml"), capsize::InputError);
+}
+
 }  // namespace

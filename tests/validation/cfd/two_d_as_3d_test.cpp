@@ -1,0 +1,46 @@
+// A 2D case run as 3D reproduces the 2D run: the first 0.6 s of examples/cfd/sloshing-2d.yaml
+// (40 x 40 cells, first mode) on the 2D solver, and on the 3D solver with 2 cells across a span of
+// 2 dx between slip walls and z-uniform data. The 3D code is separate (solver3d.cpp), so this
+// checks independently that its z terms (w, d/dz in convection, viscosity, level set,
+// reinitialisation, pressure and ghost reflections) vanish for a z-uniform flow and that its
+// x-y part is the 2D method. Criterion: the same time steps, every probe elevation within 1e-8 m
+// of the 2D run and the largest speed (u, v and, in 3D, w) within 1e-8 m/s. Why 1e-8: the pressure CG stops at a relative residual of 1e-9 and the AMG
+// hierarchy differs between the 2D and the 3D matrix (the MPI check, tests/cli/cfd_mpi.sh, sees
+// 5e-11 m for the same reason); a wrong z term gives differences of the order of the 0.02 m
+// amplitude. The max_dt of 0.01 s binds in both runs (the 3D viscous limit adds a 1/dz^2 term
+// that would otherwise change the step by 0.3 %).
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "cfd_cases.hpp"
+
+namespace {
+
+TEST(Cfd2DAs3D, ZUniformRunReproducesTwoD) {
+  auto c2 = capsize::cfd::testing::example_case("sloshing-2d.yaml");
+  c2.end_time = 0.6;
+  auto c3 = c2;
+  c3.z_lower = 0.0;
+  c3.z_upper = 2.0 * c2.dx();
+  c3.cells_z = 2;
+  c3.probes_z = {0.3 * c3.z_upper, 0.8 * c3.z_upper};
+  ASSERT_TRUE(c3.validate().empty()) << c3.validate();
+  const auto a = capsize::cfd::run_case(c2), b = capsize::cfd::run_case(c3);
+  ASSERT_EQ(b.dimensions, 3);
+  ASSERT_EQ(a.steps, b.steps);
+  for (const char* column : {"t", "dt", "eta_1", "eta_2", "max_speed"}) {
+    const auto x = a.history.column(column), y = b.history.column(column);
+    ASSERT_EQ(x.size(), y.size()) << column;
+    double worst = 0.0;
+    for (std::size_t k = 0; k < x.size(); ++k) worst = std::max(worst, std::abs(x[k] - y[k]));
+    EXPECT_LT(worst, 1e-8) << column;
+    std::printf("2D vs 3D (nz = 2): %s max difference %.3g\n", column, worst);
+  }
+  // volume per unit span times the span
+  EXPECT_NEAR(b.water_volume_final, a.water_volume_final * c3.z_upper, 1e-9);
+  EXPECT_LT(b.max_divergence_final, 1e-6);
+}
+
+}  // namespace
