@@ -69,7 +69,8 @@ endif()
 # bodies are 2D only, a 3D case with one is refused.
 capsize_cli_test(cfd_body_3d 2 "bodies are 2D only" err cfd run ${data}/cfd/body-3d.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cfd-bad)
 file(READ ${PROJECT_SOURCE_DIR}/examples/cfd/sloshing-3d.yaml sloshing3d_text)
-string(REPLACE "cells: [20, 15, 20]" "cells: [10, 8, 10]" sloshing3d_text "${sloshing3d_text}")
+string(REPLACE "cells: [20, 15, 20]" "cells: [10, 10, 10]" sloshing3d_text "${sloshing3d_text}")
+string(REPLACE "upper: [0.5, 0.375, 0.5]" "upper: [0.5, 0.5, 0.5]" sloshing3d_text "${sloshing3d_text}")  # 4 cells of air
 set(sloshing3d_output "output: {probes: [0.0125, 0.4875], probes_z: [0.0125, 0.0125]}")
 if(CAPSIZE_WITH_CFD)
   string(REPLACE "end: 1.2" "end: 0.2" sloshing3d_short "${sloshing3d_text}")
