@@ -144,6 +144,27 @@ WaveLoad TabulatedWaveForce::evaluate(double xi, double psi) const {
   return {out[0], out[1], out[2], out[3]};
 }
 
+SpeedDependentWaveForce::SpeedDependentWaveForce(std::shared_ptr<const WaveForce> base, std::shared_ptr<const WaveForce> at_rest,
+                                                 std::shared_ptr<const WaveForce> per_speed, std::string source)
+    : base_(std::move(base)), d0_(std::move(at_rest)), d1_(std::move(per_speed)), source_(std::move(source)) {
+  if (!base_ || !d0_ || !d1_) throw InputError("wave forces: speed-dependent wave force needs all three parts");
+}
+
+WaveLoad SpeedDependentWaveForce::evaluate(double xi, double psi) const {
+  const WaveLoad b = base_->evaluate(xi, psi), d = d0_->evaluate(xi, psi);
+  return {b.x + d.x, b.y + d.y, b.k + d.k, b.n + d.n};
+}
+
+WaveLoad SpeedDependentWaveForce::evaluate_at_speed(double xi, double psi, double u) const {
+  const WaveLoad b = base_->evaluate(xi, psi), d = d0_->evaluate(xi, psi), l = d1_->evaluate(xi, psi);
+  return {b.x + d.x + u * l.x, b.y + d.y + u * l.y, b.k + d.k + u * l.k, b.n + d.n + u * l.n};
+}
+
+nlohmann::json SpeedDependentWaveForce::to_json() const {
+  return {{"model", "speed-dependent"}, {"source", source_}, {"base", base_->to_json()},
+          {"at_rest", d0_->to_json()}, {"per_unit_speed", d1_->to_json()}};
+}
+
 nlohmann::json TabulatedWaveForce::to_json() const {
   nlohmann::json h = nlohmann::json::array();
   for (double v : headings_) h.push_back(rad_to_deg(v));

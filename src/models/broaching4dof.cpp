@@ -223,7 +223,7 @@ ForceBreakdown Broaching4Dof::forces(const double* x) const {
   f.k_restoring = -m.mass * m.gravity * m.restoring.arm(phi);
   f.k_centripetal = m.z_h * m.mx * u * r;
   if (wave_) {
-    const auto w = wave_->evaluate(x[kXi], psi);
+    const auto w = wave_->evaluate_at_speed(x[kXi], psi, u);
     f.x_wave = w.x;
     f.y_wave = w.y;
     f.k_wave = w.k;

@@ -8,6 +8,7 @@
 #include "capsize/core/conventions.hpp"
 #include "capsize/core/error.hpp"
 #include "capsize/models/hull_wave_force.hpp"
+#include "capsize/models/wave_diffraction.hpp"
 
 namespace capsize::models {
 
@@ -129,6 +130,9 @@ std::shared_ptr<Schema> build_schema() {
       .doc("hull-froude-krylov: heading spacing of the table (must divide 180)");
   wf->add("nonlinear", ValueType::boolean).default_value("false")
       .doc("hull-froude-krylov: pressure integrated up to the wave surface instead of over the calm-water hull");
+  wf->add("diffraction", ValueType::string).one_of({"none", "slender-body"}).default_value("none")
+      .doc("hull-froude-krylov: none (Froude-Krylov only) or slender-body: plus the low-encounter-frequency slender-body "
+           "diffraction of Y_W, N_W, K_W from Lewis sway added masses of the hull's sections (models/wave_diffraction.hpp)");
   coef(*wf, "roll_lever", "m", "slender-froude-krylov: depth of the wave sway force below the CG (K_W = -lever Y_W)");
   wf->add("wavelength_ratio", ValueType::number).positive().doc("harmonic: the lambda / L the amplitudes hold for");
   wf->add("heading_deg", ValueType::sequence).elements(ValueType::number).doc("harmonic: headings, ascending in [-180, 180]");
@@ -155,8 +159,12 @@ std::shared_ptr<const hydro::WaveForce> hull_wave_force(const BroachingModelFile
   if (w["xi_points"]) o.xi_points = w["xi_points"].as<int>();
   if (w["heading_step_deg"]) o.heading_step_deg = w["heading_step_deg"].as<double>();
   if (w["nonlinear"]) o.nonlinear = w["nonlinear"].as<bool>();
+  const std::string diffraction = w["diffraction"] ? w["diffraction"].as<std::string>() : "none";
   try {
-    return hull_froude_krylov_wave_force(f.ship, f.loading, wavelength, height, o);
+    auto fk = hull_froude_krylov_wave_force(f.ship, f.loading, wavelength, height, o);
+    if (diffraction == "none") return fk;
+    const auto strips = hull_sway_strips(f.ship, f.loading);
+    return with_slender_body_diffraction(std::move(fk), strips, f.model.gravity, o.xi_points, o.heading_step_deg);
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: wave_forces (hull-froude-krylov): {}", f.model.file, e.what()));
   }
@@ -308,6 +316,10 @@ std::shared_ptr<const hydro::WaveForce> make_wave_force(const BroachingModelFile
   const auto& m = f.model;
   const YAML::Node w = f.wave_forces;
   const std::string model = w && w["model"] ? w["model"].as<std::string>() : "slender-froude-krylov";
+  if (model != "hull-froude-krylov" && w && w["diffraction"] && w["diffraction"].as<std::string>() != "none") {
+    throw InputError(fmt::format("{}: wave_forces: diffraction needs model hull-froude-krylov (the hull's sections), not {}",
+                                 m.file, model));
+  }
   if (model == "slender-froude-krylov") {
     hydro::SlenderFroudeKrylov fk;
     fk.length = m.length;

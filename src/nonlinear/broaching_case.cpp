@@ -60,6 +60,9 @@ std::shared_ptr<Schema> build_schema() {
   wf->add("xi_points", ValueType::integer).at_least(4).default_value("32").doc("positions over one wave");
   wf->add("heading_step_deg", ValueType::number).unit("deg").positive().at_most(90).default_value("10").doc("heading spacing (must divide 180)");
   wf->add("nonlinear", ValueType::boolean).default_value("false").doc("pressure up to the wave surface instead of over the calm-water hull");
+  wf->add("diffraction", ValueType::string).one_of({"none", "slender-body"}).default_value("none")
+      .doc("none (Froude-Krylov only) or slender-body: plus the low-encounter-frequency slender-body diffraction of "
+           "Y_W, N_W, K_W (models/wave_diffraction.hpp)");
   wf->add("source", ValueType::string).doc("provenance note");
   root->add("wave_forces", ValueType::mapping).of(wf).doc("override of the model file's wave forces (e.g. hull tables for one case)");
   return root;

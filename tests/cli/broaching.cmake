@@ -60,4 +60,8 @@ capsize_cli_test(broaching_estimate_bad_bilge_keel 2 "bilge keel length and brea
 capsize_cli_test(broaching_validate_hull_fk_case 0 "ok" out validate ${bcases}/onrt-broaching-map-hull-fk.yaml)
 capsize_cli_test(broaching_hull_fk_simulate 0 "\"verdict\": \"(periodic|not-identified)\"" json
                  broaching simulate ${bdata}/onrt-hull-fk-case.yaml --json)
+capsize_cli_test(broaching_diffraction_simulate 0 "per unit surge speed" json
+                 broaching simulate ${bdata}/onrt-diffraction-case.yaml --json)
+capsize_cli_test(broaching_validate_diffraction_map_case 0 "ok" out validate ${bcases}/onrt-broaching-map-hull-fk-diffraction.yaml)
+capsize_cli_test(broaching_bad_diffraction 2 "diffraction" err broaching simulate ${bdata}/bad-diffraction.yaml)
 capsize_cli_test(broaching_hull_fk_bad_step 2 "heading_step_deg must divide 180" err broaching simulate ${bdata}/bad-hull-fk-step.yaml)

@@ -35,6 +35,12 @@ class WaveForce {
   virtual ~WaveForce() = default;
   /// Forces at CG position xi [m] from a trough and heading psi [rad].
   virtual WaveLoad evaluate(double xi, double psi) const = 0;
+  /// Forces when they also depend on the ship's surge speed u [m/s] (the slender-body lift of
+  /// the wave particle velocity, models/wave_diffraction.hpp); the default ignores u.
+  virtual WaveLoad evaluate_at_speed(double xi, double psi, double u) const {
+    (void)u;
+    return evaluate(xi, psi);
+  }
   /// The wave the forces belong to.
   virtual double wavelength() const = 0;  ///< lambda [m]
   virtual double height() const = 0;      ///< H [m]
@@ -91,6 +97,28 @@ class TabulatedWaveForce final : public WaveForce {
   std::size_t nxi_;
   std::vector<double> headings_;
   Grid g_[4];
+  std::string source_;
+};
+
+/// base + speed-independent part + u x part per unit speed: F(xi, psi, u) = B + D0 + u D1, all
+/// three sampled on their own grids. evaluate(xi, psi) gives B + D0 (the speed-free part; the
+/// surge-only uses of X_W are unaffected as long as D0, D1 have no X component).
+class SpeedDependentWaveForce final : public WaveForce {
+ public:
+  SpeedDependentWaveForce(std::shared_ptr<const WaveForce> base, std::shared_ptr<const WaveForce> at_rest,
+                          std::shared_ptr<const WaveForce> per_speed, std::string source);
+  WaveLoad evaluate(double xi, double psi) const override;
+  WaveLoad evaluate_at_speed(double xi, double psi, double u) const override;
+  double wavelength() const override { return base_->wavelength(); }
+  double height() const override { return base_->height(); }
+  std::string describe() const override { return source_; }
+  nlohmann::json to_json() const override;
+  const WaveForce& base() const { return *base_; }
+  const WaveForce& at_rest() const { return *d0_; }
+  const WaveForce& per_speed() const { return *d1_; }
+
+ private:
+  std::shared_ptr<const WaveForce> base_, d0_, d1_;
   std::string source_;
 };
 
