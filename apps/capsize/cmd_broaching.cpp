@@ -16,6 +16,7 @@
 #include "capsize/hydrostatics/ship_hull.hpp"
 #include "capsize/io/table.hpp"
 #include "capsize/io/timeseries.hpp"
+#include "capsize/models/broaching_roll_damping.hpp"
 #include "capsize/nonlinear/broaching_case.hpp"
 #include "capsize/nonlinear/broaching_map.hpp"
 #include "capsize/nonlinear/surf_riding_equilibria.hpp"
@@ -212,57 +213,18 @@ struct EstimateArgs {
   bool json = false;
 };
 
-// Ikeda's roll damping (hydro/roll_damping.hpp) for the model file's ship at its natural roll
-// frequency and the speed of --fr, fitted to the model's alpha, gamma over 5..25 deg; C_m and KG
-// from the hull (C_m = midship section area / (B d)) unless given.
-struct RollDampingReport {
-  hydro::RollDampingHull hull;
-  hydro::RollDampingEstimate at_amplitude;
-  hydro::RollDampingFit fit;
-  std::string midship_source, kg_source;
-};
+// Ikeda's roll damping of the model file's ship (models/broaching_roll_damping.hpp).
+using RollDampingReport = models::IkedaDampingReport;
 
 RollDampingReport estimate_roll_damping(const models::BroachingModelFile& f, const EstimateArgs& a) {
-  const auto& m = f.model;
-  const auto& p = f.ship.particulars;
-  RollDampingReport r;
-  auto& h = r.hull;
-  h.length = p.length;
-  h.beam = p.beam;
-  h.draft = p.draft;
-  h.block_coefficient = p.block_coefficient;
-  h.rho = m.rho;
-  h.gravity = m.gravity;
-  h.viscosity = f.ship.environment.water_viscosity;
-  h.bilge_keel_length = a.bilge_keel_length;
-  h.bilge_keel_breadth = a.bilge_keel_breadth;
-  const auto& lc = f.ship.loading(f.loading);
-  double kg = lc.kg;
-  r.kg_source = "loading condition";
-  if (a.midship_coefficient > 0.0) {
-    h.midship_coefficient = a.midship_coefficient;
-    r.midship_source = "--midship-coefficient";
-  }
-  if (h.midship_coefficient <= 0.0 || kg <= 0.0) {
-    const auto sh = hydrostatics::ship_hull(f.ship, f.loading);  // InputError when the ship has no hull
-    const auto eq = hydrostatics::solve_equilibrium(sh.mesh, sh.load, 0.0, sh.fluid);
-    if (h.midship_coefficient <= 0.0) {
-      h.midship_coefficient = hydrostatics::sectional_area(sh.mesh, eq.pose, 0.0) / (p.beam * eq.keel_depth_midship());
-      r.midship_source = "hull mesh midship section";
-    }
-    if (kg <= 0.0) {
-      kg = sh.load.cg.z();
-      r.kg_source = "KM of the hull mesh - GM";
-    }
-  }
-  h.og = p.draft - kg;
-  const double inertia = m.ixx + m.jxx;
-  const double omega = std::sqrt(m.mass * m.gravity * m.restoring.gm / inertia);
-  const double speed = m.speed(a.froude);
-  r.at_amplitude = hydro::ikeda_roll_damping(h, omega, deg_to_rad(a.roll_amplitude_deg), speed);
-  std::vector<double> amps;
-  for (double d = 5.0; d <= 25.0 + 1e-9; d += 5.0) amps.push_back(deg_to_rad(d));
-  r.fit = hydro::fit_roll_damping(h, omega, speed, inertia, amps);
+  models::IkedaDampingOptions o;
+  o.froude = a.froude;
+  o.roll_amplitude_deg = a.roll_amplitude_deg;
+  o.midship_coefficient = a.midship_coefficient;
+  o.bilge_keel_length = a.bilge_keel_length;
+  o.bilge_keel_breadth = a.bilge_keel_breadth;
+  auto r = models::ikeda_broaching_damping(f.model, f.ship, f.loading, o);
+  if (a.midship_coefficient > 0.0) r.midship_source = "--midship-coefficient";
   for (const auto& w : r.fit.warnings) log_line("warning: Ikeda roll damping: " + w);
   return r;
 }

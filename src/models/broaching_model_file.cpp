@@ -7,6 +7,7 @@
 
 #include "capsize/core/conventions.hpp"
 #include "capsize/core/error.hpp"
+#include "capsize/models/broaching_roll_damping.hpp"
 #include "capsize/models/hull_wave_force.hpp"
 #include "capsize/models/wave_diffraction.hpp"
 
@@ -101,8 +102,18 @@ std::shared_ptr<Schema> build_schema() {
 
   auto roll = std::make_shared<Schema>("roll", "Roll restoring and damping.");
   coef(*roll, "z_h", "m", "depth below the CG of the acting point of X_udot, z_H of Eq. 2.62").required();
-  coef(*roll, "damping_alpha", "1/s", "linear damping alpha of phi'' + 2 alpha phi' + gamma phi'^3 + ...").required();
-  coef(*roll, "damping_gamma", "s/rad^2", "cubic damping gamma").required();
+  coef(*roll, "damping_alpha", "1/s", "linear damping alpha of phi'' + 2 alpha phi' + gamma phi'^3 + ... (required unless damping_estimate)");
+  coef(*roll, "damping_gamma", "s/rad^2", "cubic damping gamma (required unless damping_estimate)");
+  auto de = std::make_shared<Schema>("roll damping estimate",
+                                     "Roll damping alpha, gamma from an empirical estimator instead of damping_alpha / damping_gamma.");
+  de->add("method", ValueType::string).required().one_of({"ikeda"})
+      .doc("ikeda: Ikeda's method (Himeno 1981, Kawahara et al. 2009 regressions) at the natural roll frequency, "
+           "fitted over 5-25 deg (models/broaching_roll_damping.hpp; as `capsize broaching estimate`)");
+  de->add("froude", ValueType::number).positive().default_value("0.3").doc("nominal Fr of the speed the damping is estimated at");
+  de->add("midship_coefficient", ValueType::number).positive().at_most(1).doc("C_m (default: from the hull mesh)");
+  de->add("bilge_keel_length", ValueType::number).unit("m").non_negative().default_value("0").doc("bilge keel length, each side (0: none)");
+  de->add("bilge_keel_breadth", ValueType::number).unit("m").non_negative().default_value("0").doc("bilge keel breadth");
+  roll->add("damping_estimate", ValueType::mapping).of(de).doc("damping source instead of damping_alpha / damping_gamma");
   roll->add("gz_angle_deg", ValueType::sequence).elements(ValueType::number).doc("heel angles of a GZ table, ascending from 0 [deg]");
   roll->add("gz", ValueType::sequence).elements(ValueType::number).doc("GZ at those angles [m] (default: GM sin(phi))");
   roll->add("source", ValueType::string).doc("provenance of the GZ table");
@@ -277,9 +288,23 @@ BroachingModelFile broaching_model_from_node(const YAML::Node& root, const std::
 
   const auto ro = root["roll"];
   m.z_h = value(ro["z_h"]);
-  m.roll_alpha = value(ro["damping_alpha"]);
-  m.roll_gamma = value(ro["damping_gamma"]);
-  for (const char* k : {"z_h", "damping_alpha", "damping_gamma"}) prov[std::string("roll.") + k] = source_of(ro[k]);
+  const YAML::Node estimate = ro["damping_estimate"];
+  if (estimate && (ro["damping_alpha"] || ro["damping_gamma"])) {
+    throw InputError(fmt::format("{}: roll: give either damping_alpha and damping_gamma or damping_estimate, not both", file));
+  }
+  if (!estimate) {
+    std::string missing;
+    for (const char* k : {"damping_alpha", "damping_gamma"}) {
+      if (!ro[k]) missing += std::string(missing.empty() ? "" : ", ") + "roll." + k;
+    }
+    if (!missing.empty()) {
+      throw InputError(fmt::format("{}: missing {} (or give roll.damping_estimate: {{method: ikeda}})", file, missing));
+    }
+    m.roll_alpha = value(ro["damping_alpha"]);
+    m.roll_gamma = value(ro["damping_gamma"]);
+    for (const char* k : {"damping_alpha", "damping_gamma"}) prov[std::string("roll.") + k] = source_of(ro[k]);
+  }
+  prov["roll.z_h"] = source_of(ro["z_h"]);
   if (ro["gz"] || ro["gz_angle_deg"]) {
     const auto a = ro["gz_angle_deg"] ? ro["gz_angle_deg"].as<std::vector<double>>() : std::vector<double>{};
     const auto g = ro["gz"] ? ro["gz"].as<std::vector<double>>() : std::vector<double>{};
@@ -307,6 +332,25 @@ BroachingModelFile broaching_model_from_node(const YAML::Node& root, const std::
     prov["autopilot"] = ap["source"].as<std::string>("(no source given)");
   }
   out.wave_forces = root["wave_forces"];
+  if (estimate) {  // needs the mass, inertias and GM set above
+    IkedaDampingOptions o;
+    o.froude = estimate["froude"].as<double>(0.3);
+    o.midship_coefficient = estimate["midship_coefficient"].as<double>(0.0);
+    o.bilge_keel_length = estimate["bilge_keel_length"].as<double>(0.0);
+    o.bilge_keel_breadth = estimate["bilge_keel_breadth"].as<double>(0.0);
+    IkedaDampingReport ikeda;
+    try {
+      ikeda = ikeda_broaching_damping(m, out.ship, out.loading, o);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: roll.damping_estimate: {}", file, e.what()));
+    }
+    m.roll_alpha = ikeda.fit.alpha;
+    m.roll_gamma = ikeda.fit.gamma;
+    const std::string src = fmt::format("Ikeda (Himeno 1981; Kawahara et al. 2009) at Fr {}, fitted over 5-25 deg (roll.damping_estimate; C_m from {})",
+                                        o.froude, ikeda.midship_source);
+    prov["roll.damping_alpha"] = src;
+    prov["roll.damping_gamma"] = src;
+  }
   if (auto e = m.validate(); !e.empty()) throw InputError(fmt::format("{}: {}", file, e));
   return out;
 }

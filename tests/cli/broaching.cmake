@@ -64,4 +64,10 @@ capsize_cli_test(broaching_diffraction_simulate 0 "per unit surge speed" json
                  broaching simulate ${bdata}/onrt-diffraction-case.yaml --json)
 capsize_cli_test(broaching_validate_diffraction_map_case 0 "ok" out validate ${bcases}/onrt-broaching-map-hull-fk-diffraction.yaml)
 capsize_cli_test(broaching_bad_diffraction 2 "diffraction" err broaching simulate ${bdata}/bad-diffraction.yaml)
+capsize_cli_test(broaching_ikeda_damping_estimate 0 "damping_alpha +([0-9.e-]+) +\\1 +Ikeda" out
+                 broaching estimate ${bdata}/onrt-ikeda-model.yaml --fr 0.35)
+capsize_cli_test(broaching_ikeda_damping_both 2 "either damping_alpha and damping_gamma or damping_estimate" err
+                 broaching estimate ${bdata}/bad-ikeda-both.yaml)
+capsize_cli_test(broaching_no_damping 2 "missing roll.damping_alpha, roll.damping_gamma" err
+                 broaching estimate ${bdata}/bad-no-damping.yaml)
 capsize_cli_test(broaching_hull_fk_bad_step 2 "heading_step_deg must divide 180" err broaching simulate ${bdata}/bad-hull-fk-step.yaml)
