@@ -13,6 +13,7 @@
 #include "capsize/hydrostatics/gz_waves.hpp"
 #include "capsize/hydrostatics/hull_input.hpp"
 #include "capsize/hydrostatics/hydrostatics.hpp"
+#include "capsize/hydrostatics/imo_criteria.hpp"
 #include "capsize/io/table.hpp"
 #include "capsize/study/stability_plots.hpp"
 #include "command.hpp"
@@ -175,8 +176,13 @@ void gz_command(CLI::App& root) {
   app->add_option("--heel", *heels, "heel angles [deg]: list 0,10,20 or range A:B:STEP (default 0:80:5)");
   app->add_flag("--fixed-trim", *fixed, "hold the trim at its upright value instead of balancing it");
   app->add_option("--poly-order", *order, "highest odd power of the Eq. 2.41 fit (default 7)");
+  auto flooding = std::make_shared<double>(0.0);
+  auto froude_scale = std::make_shared<double>(0.0);
+  app->add_option("--flooding-angle", *flooding, "IMO criteria: downflooding angle [deg] (default: none below 40 deg)");
+  app->add_option("--froude-scale", *froude_scale,
+                  "IMO criteria: full scale / model ratio to Froude-scale the curve by (default: the ship file's scale, else 1)");
   auto plot = add_plot_option(app, "the GZ curve with its GM tangent");
-  app->callback([app, a, heels, fixed, order, plot] {
+  app->callback([app, a, heels, fixed, order, flooding, froude_scale, plot] {
     const auto r = resolve(app, *a);
     require_kg(r, "gz");
     hs::GzOptions o;
@@ -185,9 +191,14 @@ void gz_command(CLI::App& root) {
     o.poly_order = *order;
     const auto c = hs::compute_gz(r.mesh, r.load, r.fluid, o);
     warn_unstable(c.gm);
-    write_plot(*plot, [&] { return study::gz_figure(c, "GZ in calm water: " + r.description); });
+    hs::ImoOptions imo;
+    imo.scale = app->count("--froude-scale") > 0 ? *froude_scale : r.model_scale;
+    if (app->count("--flooding-angle") > 0) imo.flooding_angle = deg_to_rad(*flooding);
+    const auto verdict = study::imo_verdict(c, imo);
+    write_plot(*plot, [&] { return study::gz_figure(c, "GZ in calm water: " + r.description, &verdict); });
     if (a->json) {
       auto j = hs::to_json(c);
+      j["imo_2008"] = hs::to_json(verdict);
       j["input"] = r.echo;
       j["input"]["free_trim"] = !*fixed;
       if (!plot->empty()) j["plot"] = *plot;
@@ -205,6 +216,14 @@ void gz_command(CLI::App& root) {
     std::cout << t.str() << "Eq. 2.41 fit (l1, l3, ...):";
     for (double l : c.poly.coefficients) std::cout << " " << format_number(l, 6);
     std::cout << "  rms error " << format_number(c.poly.rms_error, 3) << " m\n";
+    io::Table it({"IMO 2008 IS Code 2.2", "criterion", "value", "required", "unit", "verdict"});
+    for (const auto& k : verdict.criteria) {
+      it.add_row({k.clause, k.name, std::isfinite(k.value) ? format_number(k.value, 4) : "-", format_number(k.required, 3), k.unit,
+                  k.pass ? "pass" : "FAIL"});
+    }
+    std::cout << "\n" << it.str();
+    for (const auto& n : verdict.notes) std::cout << "note: " << n << "\n";
+    std::cout << verdict.summary() << "\n";
   });
 }
 

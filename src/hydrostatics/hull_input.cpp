@@ -48,6 +48,7 @@ ResolvedHull resolve_hull(const HullInput& in) {
     r.fluid = sh.fluid;
     r.load = sh.load;
     r.has_kg = true;
+    r.model_scale = s.scale;
     r.draft = sh.design_draft;
     r.description = fmt::format("ship {} (loading {})", in.ship_file, sh.loading);
     echo["ship"] = in.ship_file;

@@ -53,6 +53,8 @@ std::shared_ptr<Schema> gz_schema() {
   s->add("heel_max", ValueType::number).unit("deg").greater_than(0.0).at_most(180.0).default_value("80").doc("largest heel");
   s->add("heel_step", ValueType::number).unit("deg").greater_than(0.0).at_most(45.0).default_value("5").doc("heel step");
   s->add("free_trim", ValueType::boolean).default_value("true").doc("balance trim at each heel (else hold the upright trim)");
+  s->add("flooding_angle", ValueType::number).unit("deg").greater_than(0.0).at_most(90.0)
+      .doc("downflooding angle φ_f for the IMO 2008 IS Code 2.2.1 areas (default: none below 40 deg)");
   return s;
 }
 
@@ -77,6 +79,12 @@ nlohmann::json run_gz(const AnalysisContext& c, report::Report& r) {
     labels.push_back(hull.loading);
     c.progress(i + 1, names.size());
   }
+  // IMO 2008 IS Code Part A 2.2 at full scale: a model-scale ship file is Froude-scaled by its `scale`.
+  hs::ImoOptions imo_options;
+  imo_options.scale = c.ship.scale;
+  if (o && o["flooding_angle"]) imo_options.flooding_angle = deg_to_rad(o["flooding_angle"].as<double>());
+  std::vector<hs::ImoVerdict> imo;
+  for (const auto& cv : curves) imo.push_back(imo_verdict(cv, imo_options));
 
   auto& section = r.add_section("GZ curves in calm water");
   section.text(fmt::format(
@@ -97,8 +105,33 @@ nlohmann::json run_gz(const AnalysisContext& c, report::Report& r) {
   for (std::size_t i = 0; i < curves.size(); ++i) {
     data.push_back(gz_curve_data(curves[i], labels[i], i == 0 ? plot::LineStyle::solid : plot::LineStyle::dashed));
   }
-  section.figure(plot::gz_curves_figure(data, curves.front().gm, c.ship.name + ": GZ in calm water"),
-                 "GZ(φ) in calm water for each loading condition; dotted: GM tangent of the first.");
+  auto gz_fig = plot::gz_curves_figure(data, curves.front().gm, c.ship.name + ": GZ in calm water");
+  draw_imo_marks(gz_fig.axes(), imo.front());
+  if (curves.size() > 1) {
+    std::string title = "IMO 2008 IS Code 2.2:";
+    for (std::size_t i = 0; i < curves.size(); ++i) title += fmt::format("{} {} {}", i ? "," : "", labels[i], imo[i].pass ? "meets" : "fails");
+    gz_fig.axes().title(title);
+  }
+  section.figure(std::move(gz_fig), "GZ(φ) in calm water for each loading condition; dotted: GM tangent of the first; dashed: "
+                                    "the 30 deg and 40 deg (or flooding angle) limits of the IMO 2.2.1 areas.");
+  {
+    std::vector<std::string> ihead{"IMO 2008 IS Code 2.2", "criterion", "required"};
+    for (const auto& l : labels) ihead.push_back(l);
+    report::Table it{ihead, {}, imo.front().scale != 1.0
+                                    ? fmt::format("General intact-stability criteria at full scale (model Froude-scaled, λ = {:g}: "
+                                                  "GZ, GM and areas × λ)", imo.front().scale)
+                                    : std::string("General intact-stability criteria")};
+    for (std::size_t k = 0; k < imo.front().criteria.size(); ++k) {
+      const auto& first = imo.front().criteria[k];
+      std::vector<std::string> row{first.clause, first.name, fmt::format("≥ {:g} {}", first.required, first.unit)};
+      for (const auto& v : imo) {
+        const auto& q = v.criteria[k];
+        row.push_back(std::isfinite(q.value) ? fmt::format("{} {}", format_number(q.value, 4), q.pass ? "pass" : "FAIL") : "not assessed");
+      }
+      it.row(row);
+    }
+    section.table(std::move(it));
+  }
 
   nlohmann::json out = nlohmann::json::object();
   for (std::size_t i = 0; i < curves.size(); ++i) {
@@ -110,11 +143,17 @@ nlohmann::json run_gz(const AnalysisContext& c, report::Report& r) {
                             rad_to_deg(cv.angle_of_max_gz), angle_text(cv.vanishing_angle));
     v.detail = fmt::format("positive GM and GZ required; dynamic stability {:.4g} m rad", cv.dynamic_stability);
     section.verdict(v);
+    report::Verdict iv;
+    iv.criterion = fmt::format("IMO 2008 IS Code 2.2 general criteria, {}", labels[i]);
+    iv.level = imo[i].pass ? report::Verdict::Level::pass : report::Verdict::Level::fail;
+    iv.outcome = imo[i].summary();
+    for (const auto& n : imo[i].notes) iv.detail += (iv.detail.empty() ? "" : "; ") + n;
+    section.verdict(iv);
     nlohmann::json pts = nlohmann::json::array();
     for (const auto& p : cv.points) pts.push_back({{"heel_deg", rad_to_deg(p.heel)}, {"gz_m", p.gz}});
     out[labels[i]] = {{"gm_m", cv.gm}, {"kg_m", cv.kg}, {"max_gz_m", cv.max_gz}, {"angle_of_max_gz_deg", rad_to_deg(cv.angle_of_max_gz)},
                       {"vanishing_angle_deg", cv.vanishing_angle ? nlohmann::json(rad_to_deg(*cv.vanishing_angle)) : nlohmann::json(nullptr)},
-                      {"dynamic_stability_m_rad", cv.dynamic_stability}, {"points", pts}};
+                      {"dynamic_stability_m_rad", cv.dynamic_stability}, {"points", pts}, {"imo_2008", hs::to_json(imo[i])}};
   }
   return {{"free_trim", go.free_trim}, {"loadings", out}};
 }

@@ -74,8 +74,29 @@ plot::GmOverWaveData gm_over_wave_data(const hydrostatics::GzWaves& w) {
   return d;
 }
 
-plot::Figure gz_figure(const hydrostatics::GzCurve& curve, std::string title) {
-  return plot::gz_curves_figure({gz_curve_data(curve, "calm water")}, curve.gm, std::move(title));
+hydrostatics::ImoVerdict imo_verdict(const hydrostatics::GzCurve& curve, const hydrostatics::ImoOptions& options) {
+  std::vector<double> heel, gz;
+  for (const auto& p : curve.points) {
+    heel.push_back(p.heel);
+    gz.push_back(p.gz);
+  }
+  return hydrostatics::imo_general_criteria(heel, gz, curve.gm, options);
+}
+
+void draw_imo_marks(plot::Axes& ax, const hydrostatics::ImoVerdict& imo) {
+  ax.vline(30.0, "IMO 2.2 area limits (30, 40 deg or φ_{f})");
+  ax.vline(rad_to_deg(imo.area_limit));
+  std::size_t failed = 0;
+  for (const auto& c : imo.criteria) failed += c.pass ? 0 : 1;
+  const std::string at = imo.scale != 1.0 ? fmt::format(" at full scale (λ = {:g})", imo.scale) : std::string{};
+  ax.title(failed == 0 ? fmt::format("IMO 2008 IS Code 2.2: all six criteria met{}", at)
+                       : fmt::format("IMO 2008 IS Code 2.2: {} of six criteria failed{}", failed, at));
+}
+
+plot::Figure gz_figure(const hydrostatics::GzCurve& curve, std::string title, const hydrostatics::ImoVerdict* imo) {
+  auto fig = plot::gz_curves_figure({gz_curve_data(curve, "calm water")}, curve.gm, std::move(title));
+  if (imo) draw_imo_marks(fig.axes(), *imo);
+  return fig;
 }
 
 plot::Figure gz_waves_figure(const hydrostatics::GzWaves& w, std::string title) {

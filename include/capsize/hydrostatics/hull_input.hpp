@@ -38,6 +38,7 @@ struct ResolvedHull {
   double draft = 0.0;               ///< design (or given) draft [m]; the upright draft for the mass otherwise
   LoadCase load;                    ///< mass and CG (KG = 0 when unknown)
   bool has_kg = false;
+  double model_scale = 1.0;         ///< ship file `scale` (full scale / model); 1 without a ship file
   std::string description;          ///< e.g. "ship onrt.yaml (loading GM 0.0423)"
   nlohmann::json echo;              ///< the resolved inputs, for --json output
 };

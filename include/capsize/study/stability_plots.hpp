@@ -11,6 +11,7 @@
 #include "capsize/hydro/froude_krylov.hpp"
 #include "capsize/hydrostatics/gz.hpp"
 #include "capsize/hydrostatics/gz_waves.hpp"
+#include "capsize/hydrostatics/imo_criteria.hpp"
 #include "capsize/nonlinear/parametric_roll.hpp"
 #include "capsize/plot/stability_figures.hpp"
 
@@ -29,7 +30,14 @@ std::vector<plot::GzCurveData> gz_wave_curves(const hydrostatics::GzWaves& w);
 /// GM(ξ_G) points, the Fourier series through them, calm and mean GM.
 plot::GmOverWaveData gm_over_wave_data(const hydrostatics::GzWaves& w);
 
-plot::Figure gz_figure(const hydrostatics::GzCurve& curve, std::string title);
+/// The IMO 2008 IS Code §2.2 criteria on a computed GZ curve (its points and upright GM).
+hydrostatics::ImoVerdict imo_verdict(const hydrostatics::GzCurve& curve, const hydrostatics::ImoOptions& options = {});
+
+/// With `imo`: dashed lines at 30 deg and at the area limit (40 deg or φ_f), the verdict in the
+/// panel title.
+plot::Figure gz_figure(const hydrostatics::GzCurve& curve, std::string title, const hydrostatics::ImoVerdict* imo = nullptr);
+/// The IMO reference lines and the verdict title on a GZ panel.
+void draw_imo_marks(plot::Axes& ax, const hydrostatics::ImoVerdict& imo);
 /// Two panels: GZ calm / crest / trough, and GM over the wave.
 plot::Figure gz_waves_figure(const hydrostatics::GzWaves& w, std::string title);
 /// Six panels X, Y, Z [N], K, M, N [N m] over ξ_G/λ.

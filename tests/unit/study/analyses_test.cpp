@@ -21,29 +21,19 @@
 #include "capsize/plot/image.hpp"
 #include "capsize/report/report.hpp"
 #include "capsize/study/study.hpp"
+#include "study_fixture.hpp"
 
 using namespace capsize;
 using namespace capsize::study;
 
 namespace {
 
-const std::string kSource = CAPSIZE_SOURCE_DIR;
+const std::string kSource = capsize::study::testing::kSourceDir;
 
 std::filesystem::path write_study(const std::string& name, const std::string& body) {
-  const auto dir = std::filesystem::temp_directory_path() / "capsize-analyses-test";
-  const auto path = dir / name;
-  io::write_file_atomic(path, "kind: study\nship: " + kSource + "/examples/ships/onrt.yaml\n" + body);
-  return path;
+  return capsize::study::testing::write_onrt_study("capsize-analyses-test", name, body);
 }
-
-std::string load_error(const std::filesystem::path& p) {
-  try {
-    load_study(p);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return {};
-}
+using capsize::study::testing::load_error;
 
 }  // namespace
 
@@ -65,6 +55,14 @@ TEST(StudyAnalyses, EveryStabilityAnalysisAddsTableFigureVerdict) {
   const double gz5 = gz["points"][1]["gz_m"].get<double>();
   EXPECT_NEAR(gz5, 0.0423 * std::sin(5.0 * 3.14159265 / 180.0), 0.1 * gz5);
   EXPECT_TRUE(a["gz"]["loadings"].contains("GM 0.0364"));
+  // IMO 2008 IS Code 2.2 at full scale: the ship file's model scale 1/48.9 Froude-scales GM; a
+  // curve to 10 deg cannot assess the 30 deg criteria, so the verdict fails.
+  const auto& imo = gz["imo_2008"];
+  EXPECT_DOUBLE_EQ(imo["scale"].get<double>(), 48.9);
+  EXPECT_NEAR(imo["criteria"]["initial_gm_m"]["value"].get<double>(), 48.9 * gz["gm_m"].get<double>(), 1e-9);
+  EXPECT_TRUE(imo["criteria"]["initial_gm_m"]["pass"].get<bool>());
+  EXPECT_TRUE(imo["criteria"]["area_0_30_m_rad"]["value"].is_null());
+  EXPECT_FALSE(imo["pass"].get<bool>());
 
   const auto& w = a["gz-waves"];
   EXPECT_GT(w["gm_amp_m"].get<double>(), 0.0);
@@ -104,7 +102,7 @@ TEST(StudyAnalyses, EveryStabilityAnalysisAddsTableFigureVerdict) {
     EXPECT_GE(s["verdicts"].size(), 1u) << s["title"];
     verdicts += s["verdicts"].size();
   }
-  EXPECT_EQ(verdicts, 2u + 1u + 3u + 1u);  // gz per loading, gz-waves, per GM, map
+  EXPECT_EQ(verdicts, 2u * 2u + 1u + 3u + 1u);  // gz: GZ and IMO 2.2 per loading; gz-waves, per GM, map
 }
 
 TEST(StudyAnalyses, BadOptionsNameFileLineAndKey) {

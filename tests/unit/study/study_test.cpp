@@ -10,6 +10,7 @@
 #include "capsize/io/atomic_file.hpp"
 #include "capsize/plot/image.hpp"
 #include "capsize/study/documents.hpp"
+#include "study_fixture.hpp"
 
 using namespace capsize;
 using namespace capsize::study;
@@ -18,20 +19,9 @@ namespace {
 const std::string kExample = std::string(CAPSIZE_SOURCE_DIR) + "/examples/cases/onrt-study.yaml";
 
 std::filesystem::path write_temp(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "capsize-study-test";
-  const auto path = dir / name;
-  io::write_file_atomic(path, text);
-  return path;
+  return capsize::study::testing::write_temp_file("capsize-study-test", name, text);
 }
-
-std::string error_of(const std::filesystem::path& p) {
-  try {
-    load_study(p);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return {};
-}
+using capsize::study::testing::load_error;
 }  // namespace
 
 TEST(Study, LoadsTheExample) {
@@ -43,16 +33,16 @@ TEST(Study, LoadsTheExample) {
 }
 
 TEST(Study, ErrorsNameFileLineAndKey) {
-  const std::string ship = std::string(CAPSIZE_SOURCE_DIR) + "/examples/ships/onrt.yaml";
-  const auto e1 = error_of(write_temp("a.yaml", "kind: study\nship: " + ship + "\nanalyses: [particulars, encountr]\n"));
+  const std::string ship = capsize::study::testing::kOnrtShip;
+  const auto e1 = load_error(write_temp("a.yaml", "kind: study\nship: " + ship + "\nanalyses: [particulars, encountr]\n"));
   EXPECT_NE(e1.find("a.yaml:3:"), std::string::npos) << e1;
   EXPECT_NE(e1.find("did you mean 'encounter'"), std::string::npos) << e1;
-  const auto e2 = error_of(write_temp("b.yaml", "kind: study\nship: nowhere.yaml\nanalyses: [particulars]\n"));
+  const auto e2 = load_error(write_temp("b.yaml", "kind: study\nship: nowhere.yaml\nanalyses: [particulars]\n"));
   EXPECT_NE(e2.find("b.yaml:2:"), std::string::npos) << e2;
   EXPECT_NE(e2.find("not found"), std::string::npos) << e2;
-  const auto e3 = error_of(write_temp("c.yaml", "kind: study\nship: " + ship + "\nanalyses: [encounter]\nencounter:\n  froude: [0.1, 0.05]\n"));
+  const auto e3 = load_error(write_temp("c.yaml", "kind: study\nship: " + ship + "\nanalyses: [encounter]\nencounter:\n  froude: [0.1, 0.05]\n"));
   EXPECT_NE(e3.find("froude[1]"), std::string::npos) << e3;
-  const auto e4 = error_of(write_temp("d.yaml", "kind: study\nship: " + ship + "\nanalyses: []\n"));
+  const auto e4 = load_error(write_temp("d.yaml", "kind: study\nship: " + ship + "\nanalyses: []\n"));
   EXPECT_NE(e4.find("at least 1"), std::string::npos) << e4;
 }
 
