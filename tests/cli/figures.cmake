@@ -65,3 +65,35 @@ set_tests_properties(cli.progress_bad_mode PROPERTIES LABELS "cli;unit" TIMEOUT 
 set(fig_insean ${PROJECT_SOURCE_DIR}/examples/ships/onrt-insean.yaml --ak 0.115 --alpha 0.31 --hull-stations 20 --hull-waterlines 8)
 capsize_plot_tests(parametric_roll_3dof_run parametric-roll simulate-3dof --ship ${fig_insean} --fr 0.2 --periods 3)
 capsize_plot_tests(parametric_roll_3dof_range parametric-roll simulate-3dof --ship ${fig_insean} --fr 0.1:0.2:0.05 --periods 1)
+
+# verify-grid: three solutions against grid spacing, and a whole curve (examples/data/grid-study.csv).
+capsize_plot_tests(verify_grid verify-grid --values 1.0,1.02,1.06 --ratio 1.41421356 --quantity "resistance X [N]")
+capsize_plot_tests(verify_grid_table verify-grid --table ${fig_examples}/grid-study.csv --ratio 1.41421356)
+capsize_cli_test(verify_grid_plot_json 0 "\"plot\": \".*grid-json.svg\"" json verify-grid --values 1.0,1.02,1.06 --ratio 1.41421356
+                 --json --plot ${fig_dir}/grid-json.svg)
+# gz: the IMO 2008 IS Code 2.2 verdict in the JSON and under the table.
+capsize_cli_test(gz_imo_json 0 "\"imo_2008\".*\"area_0_30_m_rad\".*\"required\": 0.055" json
+                 gz --ship ${ships}/onrt.yaml --heel 0:60:10 --stations 21 --waterlines 9 --json)
+capsize_cli_test(gz_imo_table 0 "Froude-scaled to full scale \\(λ = 48.9\\)" out
+                 gz --ship ${ships}/onrt.yaml --heel 0:60:10 --stations 21 --waterlines 9)
+capsize_plot_tests(gz_imo gz --ship ${ships}/onrt.yaml --heel 0:60:10 --stations 21 --waterlines 9 --flooding-angle 35)
+
+# cfd run: short runs of the dam break (front against Martin & Moyce) and of a floating box
+# (heave and roll), each drawn as PNG and SVG.
+if(CAPSIZE_WITH_CFD)
+  file(READ ${PROJECT_SOURCE_DIR}/examples/cfd/dambreak-2d.yaml fig_dam)
+  string(REPLACE "cells: [120, 50]" "cells: [36, 15]" fig_dam "${fig_dam}")
+  string(REPLACE "end: 0.2" "end: 0.06" fig_dam "${fig_dam}")
+  string(REPLACE ", vtk_interval: 0.05" "" fig_dam "${fig_dam}")
+  file(WRITE ${fig_dir}/dambreak-tiny.yaml "${fig_dam}")
+  capsize_plot_tests(cfd_dambreak cfd run ${fig_dir}/dambreak-tiny.yaml --out ${fig_dir}/cfd-dam)
+  file(READ ${PROJECT_SOURCE_DIR}/examples/cfd/roll-decay-box-2d.yaml fig_box)
+  string(REPLACE "cells: [160, 80]" "cells: [40, 20]" fig_box "${fig_box}")
+  string(REPLACE "end: 5.0" "end: 0.3" fig_box "${fig_box}")
+  file(WRITE ${fig_dir}/roll-box-tiny.yaml "${fig_box}")
+  capsize_plot_tests(cfd_body cfd run ${fig_dir}/roll-box-tiny.yaml --out ${fig_dir}/cfd-box)
+  foreach(t cli.cfd_dambreak_plot_png cli.cfd_dambreak_plot_svg cli.cfd_dambreak_plot_bad_extension
+            cli.cfd_body_plot_png cli.cfd_body_plot_svg cli.cfd_body_plot_bad_extension)
+    set_tests_properties(${t} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endforeach()
+endif()

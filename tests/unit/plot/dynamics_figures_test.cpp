@@ -11,6 +11,7 @@
 #include "capsize/plot/analysis_figures.hpp"
 #include "capsize/plot/broaching_figures.hpp"
 #include "capsize/plot/image.hpp"
+#include "unit/plot/pixels.hpp"
 #include "capsize/plot/recipes.hpp"
 #include "capsize/plot/roll_figures.hpp"
 
@@ -19,14 +20,7 @@ using namespace capsize::plot;
 
 namespace {
 
-/// Pixels within `tol` of colour c in every channel.
-std::size_t count_color(const Image& img, Color c, int tol = 24) {
-  std::size_t n = 0;
-  for (const auto& p : img.pixels) {
-    if (std::abs(p.r - c.r * 255.0) <= tol && std::abs(p.g - c.g * 255.0) <= tol && std::abs(p.b - c.b * 255.0) <= tol) ++n;
-  }
-  return n;
-}
+using capsize::plot::testing::count_color;
 
 Image render(const Figure& fig) {
   const Image img = decode_png(fig.png());
