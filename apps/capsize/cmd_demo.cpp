@@ -4,6 +4,7 @@
 
 #include "capsize/study/demo.hpp"
 #include "command.hpp"
+#include "progress_option.hpp"
 
 namespace capsize::cli {
 namespace {
@@ -32,7 +33,7 @@ const CommandRegistration registration(1, [](CLI::App& root, Context&) {
     } else if (ship->empty()) {
       options->broaching_case = std::filesystem::path(bundled_ship_path()).parent_path().parent_path() / "cases" / "onrt-broaching-map.yaml";
     }
-    const auto result = study::run_demo(*options, log_line, stderr_progress());
+    const auto result = study::run_demo(*options, log_line, stderr_progress(progress_options()));
     if (*json) {
       print_json(result.summary);
     } else {

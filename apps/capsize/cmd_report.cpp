@@ -4,6 +4,7 @@
 
 #include "capsize/study/study.hpp"
 #include "command.hpp"
+#include "progress_option.hpp"
 
 namespace capsize::cli {
 namespace {
@@ -20,7 +21,7 @@ const CommandRegistration registration(30, [](CLI::App& root, Context&) {
   cmd->callback([file, options, out, json] {
     options->out_dir = *out;
     const auto s = study::load_study(*file);
-    const auto result = study::write_report(s, *options, log_line, stderr_progress());
+    const auto result = study::write_report(s, *options, log_line, stderr_progress(progress_options()));
     if (*json) {
       print_json(result.summary);
     } else {

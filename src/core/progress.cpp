@@ -117,6 +117,7 @@ ProgressFactory stderr_progress(ProgressOptions options) {
   auto current = std::make_shared<std::unique_ptr<ProgressReporter>>();
   return [options, current](const std::string& label) {
     current->reset();  // finishes the previous task's reporter
+    if (label.empty()) return ProgressCallback{};
     *current = std::make_unique<ProgressReporter>(label, 0, options);
     return (*current)->callback();
   };

@@ -206,6 +206,7 @@ ReportResult write_report(const Study& study, const ReportOptions& options, cons
     if (!callback) callback = [](std::size_t, std::size_t) {};
     AnalysisContext context{study, ship, options_node, log, callback};
     result.summary["analyses"][name] = it->run(context, r);
+    if (progress) progress({});  // the analysis's last progress line before the next log line
   }
   result.html = options.out_dir / options.file_name;
   r.write(result.html);

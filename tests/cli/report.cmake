@@ -9,7 +9,11 @@ capsize_cli_test(ship_info_plot_png 0 "wrote plot" err ship info ${ships}/onrt.y
 capsize_cli_test(ship_info_plot_json 0 "\"plot\"" json ship info --json ${ships}/onrt.yaml --plot ${CMAKE_CURRENT_BINARY_DIR}/plots/encounter-json.png)
 capsize_cli_test(ship_info_plot_bad_extension 2 "expected a file name ending in .png or .svg" err
                  ship info ${ships}/onrt.yaml --plot ${CMAKE_CURRENT_BINARY_DIR}/plots/encounter.pdf)
-capsize_cli_test(demo_prints_report 0 "Report: .*report.html" out demo --quick --out ${CMAKE_CURRENT_BINARY_DIR}/demo-report)
+# The quick demo with stdout and stderr in one non-terminal file: the report lines come last and
+# each analysis's final progress line stays inside its analysis (tests/cli/demo_order.sh).
+add_test(NAME cli.demo_prints_report
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo_order.sh $<TARGET_FILE:capsize> ${CMAKE_CURRENT_BINARY_DIR}/demo-report)
+set_tests_properties(cli.demo_prints_report PROPERTIES LABELS "cli;unit" TIMEOUT 300 PASS_REGULAR_EXPRESSION "demo order ok")
 capsize_cli_test(demo_bad_ship 2 "cannot open" err demo --quick --ship ${data}/no-such-ship.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/demo-bad)
 # The full demo (2496 broaching runs; 18 s on the loaded 2-core machine, docs/plots-and-reports.md): label slow, not in CI.
 add_test(NAME cli.demo_full_slow COMMAND ${expect} 0 "Report: .*report.html" out -- $<TARGET_FILE:capsize> demo

@@ -39,11 +39,14 @@ struct ProgressOptions {
 };
 
 /// Makes one progress callback per labelled task (e.g. per analysis of a study or per map).
+/// Called with an empty label it ends the current task and returns an empty callback: callers
+/// do so when a task is over, so that its final line comes before whatever they print next.
 using ProgressFactory = std::function<ProgressCallback(const std::string& label)>;
 
 class ProgressReporter;
-/// Reporters on std::cerr, one per task; a task's reporter finishes when the next task starts
-/// or when the last copy of the factory is destroyed.
+/// Reporters on std::cerr, one per task; a task's reporter finishes when the factory is called
+/// with an empty label, when the next task starts, or when the last copy of the factory is
+/// destroyed.
 ProgressFactory stderr_progress(ProgressOptions options = {});
 
 class ProgressReporter {

@@ -2,6 +2,7 @@
 // the callback that library loops call. A fake clock makes the timing exact.
 #include "capsize/core/progress.hpp"
 
+#include <iostream>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -114,4 +115,30 @@ TEST(Progress, Durations) {
   ProgressOptions bad;
   bad.bar_width = 1;
   EXPECT_FALSE(bad.validate().empty());
+}
+
+TEST(Progress, FactoryEndsATaskWhenAskedSoItsLastLineComesFirst) {
+  // stderr_progress reports on std::cerr: capture it for the test.
+  std::ostringstream err;
+  struct Restore {
+    std::streambuf* old;
+    ~Restore() { std::cerr.rdbuf(old); }
+  } restore{std::cerr.rdbuf(err.rdbuf())};
+  ProgressOptions opt;
+  opt.mode = ProgressOptions::Mode::lines;
+  opt.delay_s = 0.0;
+  opt.line_interval_s = 0.0;
+  {
+    const auto factory = stderr_progress(opt);
+    const auto first = factory("first");
+    first(1, 2);
+    first(2, 2);
+    EXPECT_FALSE(static_cast<bool>(factory({})));  // ends "first", starts nothing
+    std::cerr << "capsize: the next log line\n";
+  }
+  const std::string text = err.str();
+  const auto done = text.find("capsize: first: 2 of 2 done in");
+  ASSERT_NE(done, std::string::npos) << text;
+  EXPECT_LT(done, text.find("the next log line")) << text;
+  EXPECT_NE(text.find("capsize: first: 50% (1/2)"), std::string::npos) << text;
 }
