@@ -6,32 +6,18 @@
 #include <benchmark/benchmark.h>
 
 #ifdef CAPSIZE_HAS_CFD
-#include <chrono>
-#include <ctime>
-#include <string>
-
-#include "capsize/cfd/case.hpp"
-#include "capsize/cfd/solver.hpp"
+#include "cfd_bench_common.hpp"
 
 namespace {
 
 void BM_DamBreakCellUpdates(benchmark::State& state) {
-  auto c = capsize::cfd::load_case(std::string(CAPSIZE_BENCH_SOURCE_DIR) + "/examples/cfd/dambreak-2d.yaml");
-  c.end_time = 0.05;
+  auto c = capsize::bench::example_cfd_case("dambreak-2d.yaml", 0.05);
   c.front = false;
-  double updates = 0.0, wall = 0.0, cpu = 0.0;
-  for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const std::clock_t c0 = std::clock();
-    const auto s = capsize::cfd::run_case(c);
-    cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    updates += static_cast<double>(s.cells) * s.steps;
-  }
+  const auto t = capsize::bench::time_cfd_runs(state, c);
   // On a shared machine the CPU-time rate is the fair per-core figure; both are printed.
-  state.counters["cell_updates_per_wall_s"] = updates / wall;
-  state.counters["cell_updates_per_cpu_s"] = updates / cpu;
-  state.counters["cpu_rate_over_interFoam_2.8e5"] = updates / cpu / 2.8e5;
+  state.counters["cell_updates_per_wall_s"] = t.updates / t.wall;
+  state.counters["cell_updates_per_cpu_s"] = t.updates / t.cpu;
+  state.counters["cpu_rate_over_interFoam_2.8e5"] = t.updates / t.cpu / 2.8e5;
 }
 BENCHMARK(BM_DamBreakCellUpdates)->Unit(benchmark::kSecond)->Iterations(1);
 

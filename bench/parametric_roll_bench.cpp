@@ -5,19 +5,16 @@
 #include <benchmark/benchmark.h>
 
 #include "capsize/nonlinear/roll_response.hpp"
+#include "../tests/validation/parametric_roll/onrt_roll_case.hpp"
 
 using namespace capsize::nonlinear;
 
 namespace {
 
+// The validation tests' case (tests/validation/parametric_roll/onrt_roll_case.hpp) with
+// damping that varies over Fr.
 NonlinearRollCase onrt_like() {
-  NonlinearRollCase c;
-  c.length = c.wavelength = 3.305;
-  c.kxx = 0.133;
-  c.gm = 0.038;
-  c.gz_normalized = {-0.6};
-  c.gm_mean = FroudeTable::constant(0.0335);
-  c.gm_amp = FroudeTable::constant(0.012);
+  auto c = capsize::nonlinear::testing::onrt_gm038_roll_case();
   c.alpha = {{0.05, 0.2, 0.35}, {0.19, 0.31, 0.34}};
   c.gamma = {{0.05, 0.2, 0.35}, {0.04, 0.08, 0.18}};
   return c;

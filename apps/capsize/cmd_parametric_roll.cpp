@@ -21,6 +21,7 @@
 #include "command.hpp"
 #include "plot_option.hpp"
 #include "progress_option.hpp"
+#include "range_option.hpp"
 
 namespace capsize::cli {
 namespace {
@@ -118,25 +119,6 @@ nonlinear::ParametricRollCaseFile resolve(const Args& a, bool calm_gm_from_mean)
   }
   if (const auto e = c.validate(); !e.empty()) throw InputError("parametric roll: " + e);
   return f;
-}
-
-std::vector<double> parse_range(const std::string& text) {
-  std::vector<double> v;
-  std::size_t start = 0;
-  try {
-    while (start <= text.size()) {
-      const std::size_t end = std::min(text.find(':', start), text.size());
-      std::size_t used = 0;
-      const std::string item = text.substr(start, end - start);
-      v.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument("trailing");
-      start = end + 1;
-    }
-  } catch (const std::exception&) {
-    v.clear();
-  }
-  if (v.size() != 3) throw InputError(fmt::format("--fr: expected START:END:STEP, e.g. 0.05:0.45:0.01, found '{}'", text));
-  return v;
 }
 
 void register_instability(CLI::App* group) {
@@ -240,7 +222,7 @@ void register_sweep(CLI::App* group) {
   sw->callback([a, s, plot_file] {
     const auto f = resolve(*a, false);
     const auto& c = f.model;
-    const auto range = parse_range(s->fr);
+    const auto range = parse_start_end_step("--fr", s->fr, "0.05:0.45:0.01");
     nonlinear::SweepOptions o;
     o.fr_start = range[0];
     o.fr_end = range[1];

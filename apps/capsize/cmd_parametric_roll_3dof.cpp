@@ -22,6 +22,7 @@
 #include "capsize/ship/ship.hpp"
 #include "command.hpp"
 #include "plot_option.hpp"
+#include "range_option.hpp"
 
 namespace capsize::cli {
 namespace {
@@ -36,33 +37,6 @@ struct Hpr3Args {
   int summary_periods = 10, hull_stations = 0, hull_waterlines = 0;
   bool no_smith = false, json = false;
 };
-
-std::vector<double> froude_values(const std::string& text) {
-  if (text.find(':') == std::string::npos) {
-    try {
-      std::size_t used = 0;
-      const double v = std::stod(text, &used);
-      if (used == text.size()) return {v};
-    } catch (const std::exception&) {
-    }
-    throw InputError(fmt::format("--fr: expected a number or START:END:STEP, found '{}'", text));
-  }
-  std::vector<double> v;
-  std::size_t start = 0;
-  try {
-    while (start <= text.size()) {
-      const std::size_t end = std::min(text.find(':', start), text.size());
-      v.push_back(std::stod(text.substr(start, end - start)));
-      start = end + 1;
-    }
-  } catch (const std::exception&) {
-    v.clear();
-  }
-  if (v.size() != 3 || !(v[2] > 0.0) || v[1] < v[0]) throw InputError(fmt::format("--fr: expected START:END:STEP with END >= START, STEP > 0, found '{}'", text));
-  std::vector<double> out;
-  for (int i = 0; v[0] + i * v[2] <= v[1] + 1e-9 * v[2]; ++i) out.push_back(v[0] + i * v[2]);
-  return out;
-}
 
 io::TimeSeries time_series(const models::HprSimulation& sim) {
   io::TimeSeries ts;
@@ -123,7 +97,7 @@ void register_simulate_3dof(CLI::App* group) {
   auto plot = add_plot_option(c, "heave, pitch and roll over time (one Fr) or their amplitudes over Fr (a range)");
   c->callback([a, plot] {
     const auto ship = ship::load_ship(a->ship);
-    const auto frs = froude_values(a->fr);
+    const auto frs = parse_value_or_range("--fr", a->fr);
     models::HprShipOptions o;
     o.loading = a->loading;
     o.wave_length = a->wave_length > 0.0 ? a->wave_length : ship.particulars.length;

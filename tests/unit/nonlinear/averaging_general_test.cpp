@@ -9,21 +9,15 @@
 
 #include "capsize/core/error.hpp"
 #include "capsize/nonlinear/roll_response.hpp"
+#include "validation/parametric_roll/onrt_roll_case.hpp"
 
 using namespace capsize::nonlinear;
 
 namespace {
 
 NonlinearRollCase onrt038() {
-  NonlinearRollCase c;
-  c.length = c.wavelength = 3.305;
-  c.kxx = 0.133;
-  c.gm = 0.038;
+  auto c = capsize::nonlinear::testing::onrt_gm038_roll_case();
   c.gz_normalized = {-0.6, 0.1};
-  c.gm_mean = FroudeTable::constant(0.0335);
-  c.gm_amp = FroudeTable::constant(0.012);
-  c.alpha = FroudeTable::constant(0.25);
-  c.gamma = FroudeTable::constant(0.1);
   return c;
 }
 

@@ -25,6 +25,7 @@
 #include "capsize/core/conventions.hpp"
 #include "capsize/models/roll.hpp"
 #include "capsize/nonlinear/roll_response.hpp"
+#include "validation/parametric_roll/onrt_roll_case.hpp"
 
 using namespace capsize;
 using namespace capsize::nonlinear;
@@ -32,18 +33,7 @@ using namespace capsize::nonlinear;
 namespace {
 
 
-NonlinearRollCase base_case() {
-  NonlinearRollCase c;
-  c.length = c.wavelength = 3.305;
-  c.kxx = 0.133;
-  c.gm = 0.038;
-  c.gz_normalized = {-0.6};
-  c.gm_mean = FroudeTable::constant(0.0335);
-  c.gm_amp = FroudeTable::constant(0.012);
-  c.alpha = FroudeTable::constant(0.25);
-  c.gamma = FroudeTable::constant(0.1);
-  return c;
-}
+NonlinearRollCase base_case() { return capsize::nonlinear::testing::onrt_gm038_roll_case(); }
 
 const std::vector<models::FourierTerm> kExtra = {{3, 0, 0.004, 0.0}, {3, 1, -0.006, 0.0}, {3, 2, 0.003, 40.0 * kPi / 180.0}};
 

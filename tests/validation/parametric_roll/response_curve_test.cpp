@@ -27,6 +27,7 @@
 #include "capsize/models/roll.hpp"
 #include "capsize/nonlinear/parametric_roll.hpp"
 #include "capsize/nonlinear/roll_response.hpp"
+#include "validation/parametric_roll/onrt_roll_case.hpp"
 
 using namespace capsize::nonlinear;
 
@@ -34,18 +35,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-NonlinearRollCase onrt038() {
-  NonlinearRollCase c;
-  c.length = c.wavelength = 3.305;
-  c.kxx = 0.133;
-  c.gm = 0.038;
-  c.gz_normalized = {-0.6};
-  c.gm_mean = FroudeTable::constant(0.0335);
-  c.gm_amp = FroudeTable::constant(0.012);
-  c.alpha = FroudeTable::constant(0.25);
-  c.gamma = FroudeTable::constant(0.1);
-  return c;
-}
+NonlinearRollCase onrt038() { return capsize::nonlinear::testing::onrt_gm038_roll_case(); }
 
 const ResponsePoint* find(const std::vector<ResponsePoint>& pts, double fr, const std::string& method,
                           const std::string& direction, bool nontrivial) {
