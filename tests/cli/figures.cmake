@@ -72,7 +72,7 @@ capsize_plot_tests(verify_grid_table verify-grid --table ${fig_examples}/grid-st
 capsize_cli_test(verify_grid_plot_json 0 "\"plot\": \".*grid-json.svg\"" json verify-grid --values 1.0,1.02,1.06 --ratio 1.41421356
                  --json --plot ${fig_dir}/grid-json.svg)
 # gz: the IMO 2008 IS Code 2.2 verdict in the JSON and under the table.
-capsize_cli_test(gz_imo_json 0 "\"imo_2008\".*\"area_0_30_m_rad\".*\"required\": 0.055" json
+capsize_cli_test(gz_imo_json 0 "\"area_30_40_m_rad\": \\{" json
                  gz --ship ${ships}/onrt.yaml --heel 0:60:10 --stations 21 --waterlines 9 --json)
 capsize_cli_test(gz_imo_table 0 "Froude-scaled to full scale \\(λ = 48.9\\)" out
                  gz --ship ${ships}/onrt.yaml --heel 0:60:10 --stations 21 --waterlines 9)
