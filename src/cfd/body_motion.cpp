@@ -1,5 +1,6 @@
 // Rigid-body motion of a CFD body (cfd/body.hpp): shape, the 6DOF equations restricted to the
 // free DOFs, the predictor-corrector of each step, and the motions history. No PETSc here.
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -25,12 +26,36 @@ Eigen::Matrix3d rotation_about(const Eigen::Vector3d& angle) {
 
 }  // namespace
 
+double TimeTable::at(double time) const {
+  const double span = t.back() - t.front(), slack = 1e-9 * std::max(span, 1.0);
+  if (!(time >= t.front() - slack && time <= t.back() + slack)) {
+    throw InputError(fmt::format("{}: t = {} s is outside the table's range [{}, {}] s", source, time, t.front(), t.back()));
+  }
+  if (time <= t.front()) return value.front();
+  if (time >= t.back()) return value.back();
+  const auto k = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin()) - 1;
+  const double w = (time - t[k]) / (t[k + 1] - t[k]);
+  return (1.0 - w) * value[k] + w * value[k + 1];
+}
+
+double TimeTable::rate(double time) const {
+  at(time);  // the range check
+  auto slope = [&](std::size_t k) { return (value[k + 1] - value[k]) / (t[k + 1] - t[k]); };
+  const std::size_t last = t.size() - 2;
+  if (time <= t.front()) return slope(0);
+  if (time >= t.back()) return slope(last);
+  const auto k = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin()) - 1;
+  const double scale = 1e-12 * std::max(t.back() - t.front(), 1.0);
+  if (std::abs(time - t[k]) < scale && k > 0) return 0.5 * (slope(k - 1) + slope(k));
+  if (k + 1 <= last && std::abs(time - t[k + 1]) < scale) return 0.5 * (slope(k) + slope(k + 1));
+  return slope(k);
+}
+
 dynamics::RigidBodyProperties BodyOptions::properties() const {
   dynamics::RigidBodyProperties p;
   p.mass = mass;
   p.cg = Eigen::Vector3d(0.0, cg[0], cg[1]);
-  // 2D: only the roll inertia (about x) acts; the others are set equal so the tensor is valid.
-  p.inertia_cg = Eigen::Vector3d(inertia, inertia, inertia).asDiagonal();
+  p.inertia_cg = inertia;  // symmetric positive definite (checked when read, body_case.cpp)
   return p;
 }
 
@@ -56,12 +81,42 @@ BodyMotion::BodyMotion(const BodyOptions& options, double gravity)
   }
   pose_.origin = Eigen::Vector3d(0.0, options.centre[0] + options.sway0, options.centre[1] + options.heave0);
   pose_.rotation = rotation_about(Eigen::Vector3d(options.roll0, 0.0, 0.0));
+  apply_prescribed(pose_, velocity_, 0.0);
+}
+
+// Translations: the origin at centre + the table's offset, its velocity the table's slope.
+// Rotations: Euler angles (zyx) with the prescribed ones replaced, the angular velocity from
+// the Euler rates (T of Eq. 3.24 inverted); with one rotation (2D: roll) this is exact for any
+// mix of free and prescribed DOFs.
+void BodyMotion::apply_prescribed(Pose& pose, Vector6d& velocity, double t) const {
+  const Eigen::Vector3d base(0.0, options_.centre[0], options_.centre[1]);
+  for (int k = 0; k < 3; ++k) {
+    if (!options_.is_prescribed(k)) continue;
+    const auto& table = options_.prescribed[static_cast<std::size_t>(k)];
+    pose.origin[k] = base[k] + table.at(t);
+    velocity[k] = table.rate(t);
+  }
+  if (!options_.is_prescribed(Dof::roll) && !options_.is_prescribed(Dof::pitch) && !options_.is_prescribed(Dof::yaw)) return;
+  auto angles = dynamics::euler_angles_from_body_to_earth(pose.rotation);
+  const Eigen::Vector3d omega_body = pose.rotation.transpose() * velocity.tail<3>();
+  Eigen::Vector3d rates = dynamics::euler_rate_matrix(angles) * omega_body;
+  double* angle[] = {&angles.roll, &angles.pitch, &angles.yaw};
+  for (int k = 0; k < 3; ++k) {
+    if (!options_.is_prescribed(3 + k)) continue;
+    const auto& table = options_.prescribed[static_cast<std::size_t>(3 + k)];
+    *angle[k] = table.at(t);
+    rates[k] = table.rate(t);
+  }
+  pose.rotation = dynamics::body_to_earth(angles);
+  velocity.tail<3>() = pose.rotation * dynamics::euler_rate_matrix(angles).inverse() * rates;
 }
 
 Pose BodyMotion::pose_after(double dt) const {
   Pose p;
   p.origin = pose_.origin + dt * velocity_.head<3>();
   p.rotation = rotation_about(dt * velocity_.tail<3>()) * pose_.rotation;
+  Vector6d v = velocity_;
+  apply_prescribed(p, v, time_ + dt);
   return p;
 }
 
@@ -103,18 +158,25 @@ Vector6d BodyMotion::accelerations(const RegionSums& before, const RegionSums& a
     m(k, k) += a;
     rhs[k] += a * (after.momentum[k] - before.momentum[k]) / (dt * after.mass[k]);
   }
+  // the prescribed DOFs' accelerations over the step are known: (M a)_f = rhs_f - M_fp a_p
+  Vector6d acc = Vector6d::Zero();
   std::vector<int> free;
   for (int k = 0; k < 6; ++k) {
     if (options_.free[static_cast<std::size_t>(k)]) free.push_back(k);
+    if (options_.is_prescribed(k)) {
+      const auto& table = options_.prescribed[static_cast<std::size_t>(k)];
+      acc[k] = (table.rate(time_ + dt) - table.rate(time_)) / dt;
+    }
   }
-  Vector6d acc = Vector6d::Zero();
   if (free.empty()) return acc;
   const auto n = static_cast<Eigen::Index>(free.size());
   Eigen::MatrixXd mf(n, n);
   Eigen::VectorXd bf(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    bf[i] = rhs[free[static_cast<std::size_t>(i)]];
-    for (Eigen::Index j = 0; j < n; ++j) mf(i, j) = m(free[static_cast<std::size_t>(i)], free[static_cast<std::size_t>(j)]);
+    const int fi = free[static_cast<std::size_t>(i)];
+    bf[i] = rhs[fi];
+    for (int p = 0; p < 6; ++p) bf[i] -= m(fi, p) * acc[p];
+    for (Eigen::Index j = 0; j < n; ++j) mf(i, j) = m(fi, free[static_cast<std::size_t>(j)]);
   }
   const Eigen::VectorXd af = mf.ldlt().solve(bf);
   for (Eigen::Index i = 0; i < n; ++i) acc[free[static_cast<std::size_t>(i)]] = af[i];
@@ -126,7 +188,10 @@ Vector6d BodyMotion::accelerations(const RegionSums& before, const RegionSums& a
 }
 
 Vector6d BodyMotion::predict(const RegionSums& before, const RegionSums& after, double dt) const {
-  return velocity_ + dt * accelerations(before, after, dt);
+  Vector6d v = velocity_ + dt * accelerations(before, after, dt);
+  Pose p = pose_after(dt);
+  apply_prescribed(p, v, time_ + dt);
+  return v;
 }
 
 void BodyMotion::correct(const RegionSums& before, const RegionSums& after, double dt) {
@@ -136,6 +201,8 @@ void BodyMotion::correct(const RegionSums& before, const RegionSums& after, doub
   pose_.origin += dt * mean.head<3>();
   pose_.rotation = rotation_about(dt * mean.tail<3>()) * pose_.rotation;
   velocity_ = next;
+  time_ += dt;
+  apply_prescribed(pose_, velocity_, time_);
 }
 
 void BodyMotion::sample(double t) {
@@ -173,6 +240,7 @@ nlohmann::json BodyMotion::to_json() const {
           {"rotation", rot},
           {"velocity", std::vector<double>(velocity_.data(), velocity_.data() + 6)},
           {"force", std::vector<double>(force_.data(), force_.data() + 6)},
+          {"t", time_},
           {"rows", rows_}};
 }
 
@@ -189,6 +257,7 @@ void BodyMotion::from_json(const nlohmann::json& j) {
   velocity_ = Eigen::Map<const Vector6d>(vel.data());
   force_ = Eigen::Map<const Vector6d>(force.data());
   rows_ = j.at("rows").get<std::vector<std::vector<double>>>();
+  time_ = j.value("t", rows_.empty() ? 0.0 : rows_.back().front());
 }
 
 }  // namespace capsize::cfd

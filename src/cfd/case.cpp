@@ -141,6 +141,7 @@ std::string CaseOptions::validate() const {
       break;
   }
   if (auto problem = validate_bodies(bodies, lower, upper, 3.0 * h, where); !problem.empty()) return problem;
+  if (auto problem = validate_prescribed(bodies, end_time); !problem.empty()) return problem;
   for (int side = 1; side < 4; ++side) {
     if (walls[side] == Wall::wave_inlet) return fmt::format("{}: walls: wave-inlet is only for x_lower", where);
   }

@@ -42,7 +42,7 @@ endif()
 
 # issue 9: bodies. Bad input exits 2 naming the key; a short roll decay's motions.csv is read by
 # `capsize roll-decay analyze` directly.
-foreach(example roll-decay-box-2d heave-decay-cylinder-2d)
+foreach(example roll-decay-box-2d heave-decay-cylinder-2d forced-heave-cylinder-2d)
   capsize_cli_test(cfd_validate_${example} 0 "ok" out validate ${PROJECT_SOURCE_DIR}/examples/cfd/${example}.yaml)
 endforeach()
 capsize_cli_test(cfd_body_outside 2 "bodies\\[0\\] 'box'.*outside the domain" err
@@ -51,6 +51,18 @@ capsize_cli_test(cfd_body_zero_mass 2 "bodies\\[0\\]\\.mass" err
                  cfd run ${data}/cfd/body-zero-mass.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cfd-bad)
 capsize_cli_test(cfd_body_negative_inertia 2 "bodies\\[0\\]\\.inertia" err
                  cfd run ${data}/cfd/body-negative-inertia.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cfd-bad)
+capsize_cli_test(cfd_body_negative_mass 2 "bodies\\[0\\]\\.mass" err
+                 cfd run ${data}/cfd/body-negative-mass.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cfd-bad)
+capsize_cli_test(cfd_body_zero_radius_of_gyration 2 "bodies\\[0\\]\\.radius_of_gyration" err
+                 cfd run ${data}/cfd/body-zero-radius-of-gyration.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cfd-bad)
+capsize_cli_test(cfd_body_tensor_not_positive 2 "body-tensor-not-positive.yaml:.*bodies\\[0\\]\\.inertia_tensor: the inertia tensor must be positive definite" err
+                 cfd run ${data}/cfd/body-tensor-not-positive.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cfd-bad)
+capsize_cli_test(cfd_body_tensor_not_symmetric 2 "body-tensor-not-symmetric.yaml:.*bodies\\[0\\]\\.inertia_tensor: not symmetric" err
+                 cfd run ${data}/cfd/body-tensor-not-symmetric.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cfd-bad)
+capsize_cli_test(cfd_body_prescribed_short_table 2 "bodies\\[0\\]\\.prescribed\\[0\\]: the table covers t in \\[0, 0.1\\] s but the run needs \\[0, 0.2\\] s" err
+                 cfd run ${data}/cfd/body-prescribed-short-table.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cfd-bad)
+capsize_cli_test(cfd_body_prescribed_missing_file 2 "bodies\\[0\\]\\.prescribed\\[0\\]\\.file .*no-such-roll-table.csv" err
+                 cfd run ${data}/cfd/body-prescribed-missing-file.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cfd-bad)
 capsize_cli_test(cfd_body_bad_dof 2 "bodies\\[0\\]\\.free: 'twist'" err
                  cfd run ${data}/cfd/body-bad-dof.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cfd-bad)
 if(CAPSIZE_WITH_CFD)

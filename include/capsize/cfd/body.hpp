@@ -35,6 +35,20 @@ enum class BodyShape { box, circle };
 /// Degrees of freedom in the order of dynamics::Vector6d: surge, sway, heave, roll, pitch, yaw.
 enum Dof { surge = 0, sway = 1, heave = 2, roll = 3, pitch = 4, yaw = 5 };
 
+/// A prescribed DOF's motion: a time table, linearly interpolated. Translations are the body
+/// origin's offset from `centre` (m); rotations are Euler angles about the origin (rad).
+struct TimeTable {
+  std::vector<double> t;      ///< s, strictly increasing
+  std::vector<double> value;  ///< m or rad
+  std::string source;         ///< where it was given (file:line: key), for messages
+
+  bool empty() const { return t.empty(); }
+  /// The value at `time`; InputError naming the source outside [t.front(), t.back()].
+  double at(double time) const;
+  /// The slope at `time` (m/s, rad/s): the segment's; at a node, the mean of its two segments.
+  double rate(double time) const;
+};
+
 struct BodyOptions {
   std::string name = "body";
   BodyShape shape = BodyShape::box;
@@ -44,8 +58,13 @@ struct BodyOptions {
   std::array<double, 2> centre{0.0, 0.0};  ///< case [x, y] of the shape's centroid before the offsets, m
   double mass = 0.0;                       ///< kg (per metre of span in 2D)
   std::array<double, 2> cg{0.0, 0.0};      ///< centre of gravity from the centroid, body axes [across, up], m
-  double inertia = 0.0;                    ///< roll inertia about the CG, kg m^2 (per metre in 2D)
+  /// Inertia tensor about the CG in body axes (x span, y across, z up), kg m^2 (per metre of span
+  /// in 2D); the dynamics module's convention: off-diagonals are -int(x y) dm. 2D uses (0, 0), roll.
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
   std::array<bool, 6> free{false, false, false, false, false, false};
+  /// Per DOF: a non-empty table makes it prescribed (neither free nor fixed).
+  std::array<TimeTable, 6> prescribed{};
+  bool is_prescribed(int dof) const { return !prescribed[static_cast<std::size_t>(dof)].empty(); }
   double sway0 = 0.0, heave0 = 0.0;  ///< initial offsets of the centroid, m
   double roll0 = 0.0;                ///< initial roll, rad (about the centroid)
   /// Added-mass estimate of the coupling (§3.4.1), per DOF: corrects the force for the
@@ -57,6 +76,7 @@ struct BodyOptions {
   /// Half the largest extent from the centroid, m.
   double bounding_radius() const;
   double area() const;  ///< m^2 (per metre of span: m^2 = m^3/m)
+  double roll_inertia() const { return inertia(0, 0); }  ///< about the CG, kg m^2
 };
 
 /// The body's pose: the origin (centroid) in earth axes and the rotation body -> earth.
@@ -99,8 +119,10 @@ class BodyMotion {
   dynamics::Vector6d accelerations(const RegionSums& before, const RegionSums& after, double dt) const;
   /// Predictor: the velocity after dt from the stage's momentum change (state unchanged).
   dynamics::Vector6d predict(const RegionSums& before, const RegionSums& after, double dt) const;
-  /// Corrector: advances velocity (explicit in the step's force) and pose (trapezoidal) by dt.
+  /// Corrector: advances velocity (explicit in the step's force) and pose (trapezoidal) by dt;
+  /// the prescribed DOFs take their tables' values at the new time.
   void correct(const RegionSums& before, const RegionSums& after, double dt);
+  double time() const { return time_; }  ///< s, of the current state
 
   /// Appends a row to the history: t, CG position, Euler angles, last force and moment (about the CG).
   void sample(double t);
@@ -118,6 +140,9 @@ class BodyMotion {
   Pose pose_;
   dynamics::Vector6d velocity_ = dynamics::Vector6d::Zero();
   dynamics::Vector6d force_ = dynamics::Vector6d::Zero();  ///< last fluid force about the origin
+  double time_ = 0.0;
+  /// The prescribed DOFs of `pose` and `velocity` set to their tables at `t`.
+  void apply_prescribed(Pose& pose, dynamics::Vector6d& velocity, double t) const;
   std::vector<std::vector<double>> rows_;
 };
 
@@ -128,6 +153,8 @@ std::vector<BodyOptions> bodies_from_node(const YAML::Node& bodies, const std::s
 /// Empty when the bodies fit the domain [lower, upper] (2D) with `margin` m to spare.
 std::string validate_bodies(const std::vector<BodyOptions>& bodies, const std::array<double, 2>& lower,
                             const std::array<double, 2>& upper, double margin, const std::string& where);
+/// Empty when every prescribed table covers the run, [0, end_time] s.
+std::string validate_prescribed(const std::vector<BodyOptions>& bodies, double end_time);
 nlohmann::json to_json(const BodyOptions& body);
 
 }  // namespace capsize::cfd

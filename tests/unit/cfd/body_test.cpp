@@ -24,7 +24,7 @@ BodyOptions box() {
   b.height = 0.2;
   b.centre = {1.0, 0.5};
   b.mass = 10.0;
-  b.inertia = 0.2;
+  b.inertia = 0.2 * Eigen::Matrix3d::Identity();
   return b;
 }
 
@@ -79,7 +79,7 @@ TEST(CfdBody, CompoundPendulum) {
   b.roll0 = 0.3;
   BodyMotion m(b, 9.81);
   RegionSums none;
-  const double l = 0.1, expected = -b.mass * 9.81 * l * std::sin(0.3) / (b.inertia + b.mass * l * l);
+  const double l = 0.1, expected = -b.mass * 9.81 * l * std::sin(0.3) / (b.roll_inertia() + b.mass * l * l);
   EXPECT_NEAR(m.accelerations(none, none, 0.01)[Dof::roll], expected, 1e-9);
   m.sample(0.0);
   const auto h = m.history();
@@ -102,7 +102,7 @@ TEST(CfdBody, CaseKeys) {
   const auto c = load_case(std::string(CAPSIZE_SOURCE_DIR) + "/examples/cfd/roll-decay-box-2d.yaml");
   ASSERT_EQ(c.bodies.size(), 1u);
   EXPECT_TRUE(c.bodies[0].free[Dof::roll] && c.bodies[0].free[Dof::heave] && !c.bodies[0].free[Dof::sway]);
-  EXPECT_NEAR(c.bodies[0].inertia, 29.946 * 0.01, 1e-12);
+  EXPECT_NEAR(c.bodies[0].roll_inertia(), 29.946 * 0.01, 1e-12);
   EXPECT_NEAR(c.bodies[0].roll0, 10.0 * M_PI / 180.0, 1e-12);
   auto expect_error = [](const std::string& file, const std::string& what) {
     try {
@@ -115,11 +115,123 @@ TEST(CfdBody, CaseKeys) {
   expect_error(write_case("outside", "  - {name: b, shape: circle, radius: 0.1, centre: [1.95, 0.5], mass: 15}\n"), "outside the domain");
   expect_error(write_case("mass", "  - {name: b, shape: circle, radius: 0.1, centre: [1, 0.5], mass: -1}\n"), "bodies[0].mass");
   expect_error(write_case("roll", "  - {name: b, shape: circle, radius: 0.1, centre: [1, 0.5], mass: 15, free: [roll]}\n"),
-               "needs inertia or radius_of_gyration");
+               "needs inertia, radius_of_gyration");
   expect_error(write_case("radius", "  - {name: b, shape: circle, centre: [1, 0.5], mass: 15}\n"), "bodies[0].radius");
   expect_error(write_case("twice", "  - {name: b, shape: circle, radius: 0.1, centre: [0.5, 0.5], mass: 15}\n"
                                    "  - {name: b, shape: circle, radius: 0.1, centre: [1.5, 0.5], mass: 15}\n"),
                "used twice");
+}
+
+// The full tensor (products of inertia) and radii of gyration: what is read, and what is refused
+// (not symmetric, not positive definite: Eq. 2.1 needs an invertible mass matrix).
+TEST(CfdBody, InertiaTensor) {
+  const std::string head = "  - {name: b, shape: box, width: 0.3, height: 0.2, centre: [1, 0.5], mass: 30, free: [roll], ";
+  auto c = load_case(write_case("tensor", head + "inertia_tensor: [0.3, -0.01, 0, -0.01, 0.4, 0.02, 0, 0.02, 0.5]}\n"));
+  EXPECT_NEAR(c.bodies[0].inertia(0, 0), 0.3, 1e-15);
+  EXPECT_NEAR(c.bodies[0].inertia(1, 0), -0.01, 1e-15);
+  EXPECT_NEAR(c.bodies[0].inertia(2, 1), 0.02, 1e-15);
+  EXPECT_TRUE(c.bodies[0].properties().validate().empty());
+  c = load_case(write_case("radii", head + "radii_of_gyration: [0.1, 0.2, 0.3]}\n"));
+  EXPECT_NEAR(c.bodies[0].inertia(0, 0), 30 * 0.01, 1e-12);
+  EXPECT_NEAR(c.bodies[0].inertia(1, 1), 30 * 0.04, 1e-12);
+  EXPECT_NEAR(c.bodies[0].inertia(2, 2), 30 * 0.09, 1e-12);
+  EXPECT_EQ(c.bodies[0].inertia(0, 1), 0.0);
+  auto expect_error = [](const std::string& file, const std::string& what) {
+    try {
+      load_case(file);
+      ADD_FAILURE() << "no error for " << file;
+    } catch (const capsize::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  expect_error(write_case("unsym", head + "inertia_tensor: [0.3, 0.1, 0, 0, 0.4, 0, 0, 0, 0.5]}\n"),
+               "bodies[0].inertia_tensor: not symmetric");
+  // symmetric with positive diagonal but a negative principal moment (0.3 - 0.5 < 0)
+  expect_error(write_case("indef", head + "inertia_tensor: [0.3, 0.5, 0, 0.5, 0.3, 0, 0, 0, 0.5]}\n"),
+               "bodies[0].inertia_tensor: the inertia tensor must be positive definite");
+  expect_error(write_case("count", head + "inertia_tensor: [0.3, 0, 0, 0, 0.3, 0, 0, 0, 0.5, 1]}\n"), "give 9 values");
+  expect_error(write_case("both", head + "inertia: 0.3, radii_of_gyration: [0.1, 0.1, 0.1]}\n"), "inertia");
+  expect_error(write_case("zero", head + "radius_of_gyration: 0}\n"), "radius_of_gyration");
+}
+
+}  // namespace
+
+namespace {
+
+// Prescribed DOFs: linear interpolation of the table, its slope, the range check; a prescribed
+// sway drives a free roll through the mass matrix's coupling (Eq. 2.1 about the origin: a pivot
+// accelerated at a_y under a pendulum with its CG l below: alpha = -m l a_y / (I_cg + m l^2)).
+TEST(CfdBody, PrescribedTable) {
+  TimeTable table;
+  table.t = {0.0, 1.0, 3.0};
+  table.value = {0.0, 2.0, 0.0};
+  table.source = "test table";
+  EXPECT_NEAR(table.at(0.5), 1.0, 1e-15);
+  EXPECT_NEAR(table.at(2.0), 1.0, 1e-15);
+  EXPECT_NEAR(table.rate(0.5), 2.0, 1e-15);
+  EXPECT_NEAR(table.rate(2.0), -1.0, 1e-15);
+  EXPECT_NEAR(table.rate(1.0), 0.5, 1e-15);  // at a node: the mean of both segments
+  EXPECT_THROW(table.at(3.5), capsize::InputError);
+  EXPECT_THROW(table.rate(-0.1), capsize::InputError);
+  try {
+    table.at(4.0);
+  } catch (const capsize::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("test table: t = 4 s is outside the table's range [0, 3] s"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CfdBody, PrescribedMotion) {
+  auto b = box();
+  b.cg = {0.0, -0.1};
+  b.free[Dof::roll] = true;
+  // sway at rest until 0.005 s, then at 1 m/s: over the step [0, 0.01] the sway accelerates at 100 m/s^2
+  b.prescribed[Dof::sway] = TimeTable{{0.0, 0.005, 1.0}, {0.0, 0.0, 0.995}, "sway"};
+  BodyMotion m(b, 9.81);
+  RegionSums none;
+  const double dt = 0.01, a_y = 1.0 / dt, l = 0.1;
+  const auto acc = m.accelerations(none, none, dt);
+  EXPECT_NEAR(acc[Dof::sway], a_y, 1e-9);
+  EXPECT_NEAR(acc[Dof::roll], -b.mass * l * a_y / (b.roll_inertia() + b.mass * l * l), 1e-9);
+  m.correct(none, none, dt);
+  EXPECT_NEAR(m.time(), dt, 1e-15);
+  EXPECT_NEAR(m.pose().origin.y(), b.centre[0] + 0.005, 1e-12);  // the table's value, not the integral
+  EXPECT_NEAR(m.velocity()[Dof::sway], 1.0, 1e-12);
+  EXPECT_NEAR(m.pose_after(0.5 * dt).origin.y(), b.centre[0] + 0.01, 1e-12);
+  // a prescribed roll: the rotation and angular velocity of the table
+  auto r = box();
+  r.prescribed[Dof::roll] = TimeTable{{0.0, 1.0}, {0.0, 0.2}, "roll"};
+  BodyMotion mr(r, 9.81);
+  mr.correct(none, none, 0.5);
+  EXPECT_NEAR(mr.velocity()[Dof::roll], 0.2, 1e-12);
+  EXPECT_NEAR(std::atan2(mr.pose().rotation(2, 1), mr.pose().rotation(1, 1)), 0.1, 1e-12);
+}
+
+TEST(CfdBody, PrescribedKeys) {
+  const std::string head = "  - {name: b, shape: circle, radius: 0.1, centre: [1, 0.5], mass: 15, ";
+  auto c = load_case(write_case("inline", head + "prescribed: [{dof: heave, t_s: [0, 0.05, 0.1], heave_m: [0, 0.01, 0]}]}\n"));
+  ASSERT_TRUE(c.bodies[0].is_prescribed(Dof::heave));
+  EXPECT_NEAR(c.bodies[0].prescribed[Dof::heave].at(0.025), 0.005, 1e-15);
+  const auto csv = std::filesystem::temp_directory_path() / "capsize-body-roll.csv";
+  std::ofstream(csv) << "t_s,roll_deg\n0,0\n0.2,10\n";
+  c = load_case(write_case("csv", head + "prescribed: [{dof: roll, file: capsize-body-roll.csv}]}\n"));
+  EXPECT_NEAR(c.bodies[0].prescribed[Dof::roll].at(0.1), 5.0 * M_PI / 180.0, 1e-15);
+  auto expect_error = [](const std::string& file, const std::string& what) {
+    try {
+      load_case(file);
+      ADD_FAILURE() << "no error for " << file;
+    } catch (const capsize::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  expect_error(write_case("short", head + "prescribed: [{dof: heave, t_s: [0, 0.05], heave_m: [0, 0.01]}]}\n"),
+               "bodies[0].prescribed[0]: the table covers t in [0, 0.05] s but the run needs [0, 0.1] s");
+  expect_error(write_case("both", head + "free: [heave], prescribed: [{dof: heave, t_s: [0, 1], heave_m: [0, 0]}]}\n"),
+               "heave is also in free");
+  expect_error(write_case("order", head + "prescribed: [{dof: heave, t_s: [0, 0.2, 0.1], heave_m: [0, 0, 0]}]}\n"),
+               "t_s must increase strictly");
+  expect_error(write_case("column", head + "prescribed: [{dof: heave, t_s: [0, 1], roll_deg: [0, 0]}]}\n"), "heave_m");
+  expect_error(write_case("csvcol", head + "prescribed: [{dof: heave, file: capsize-body-roll.csv}]}\n"), "expected columns t_s and heave_m");
+  expect_error(write_case("path", head + "prescribed: [{dof: heave, t_s: [0, 1], heave_m: [0, 0.6]}]}\n"), "on its prescribed path");
 }
 
 }  // namespace

@@ -82,7 +82,7 @@ TEST(CfdFloatingBody, RollDecayBox) {
   const auto s = run_case(c);
   const auto t = s.motions[0].column("t"), roll = s.motions[0].column("roll");
   const auto& b = c.bodies[0];
-  const double gm = 0.1 / 2 + 0.3 * 0.3 / (12 * 0.1) - 0.05, k = std::sqrt(b.inertia / b.mass);
+  const double gm = 0.1 / 2 + 0.3 * 0.3 / (12 * 0.1) - 0.05, k = std::sqrt(b.roll_inertia() / b.mass);
   const double t0 = 2 * M_PI * k / std::sqrt(c.gravity * gm);
   const auto d = measure_decay(t, roll, 0.0);
   std::printf("roll decay B/dx = %.3g: period %.4f s = %.3f T0 (T0 = %.4f s), peaks", 0.3 / c.dx(), d.period, d.period / t0, t0);

@@ -1,0 +1,17 @@
+kind: cfd-case
+name: a body whose inertia tensor is not positive definite
+domain: {lower: [0, 0], upper: [1, 1], cells: [32, 32]}
+initial_surface: {type: flat, level: 0.5}
+time: {end: 0.1}
+bodies:
+  - name: box
+    shape: box
+    width: 0.2
+    height: 0.1
+    centre: [0.5, 0.5]
+    mass: 10
+    free: [heave, roll]
+    # symmetric, positive diagonal, but the principal moments are -0.2, 0.5, 0.8
+    inertia_tensor: [0.3, 0.5, 0,
+                     0.5, 0.3, 0,
+                     0,   0,   0.5]
