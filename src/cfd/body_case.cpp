@@ -62,7 +62,9 @@ Eigen::Matrix3d inertia_of(const YAML::Node& n, const BodyOptions& b, const std:
                                  file, line, k));
   } else {
     // not used when the rotations are fixed; a uniform body's value keeps the tensor valid
-    const double j2 = b.shape == BodyShape::circle ? 0.5 * b.radius * b.radius : (b.width * b.width + b.height * b.height) / 12.0;
+    const double j2 = b.shape == BodyShape::circle ? 0.5 * b.radius * b.radius
+                      : b.shape == BodyShape::stl  ? 0.5 * b.section->radius * b.section->radius
+                                                   : (b.width * b.width + b.height * b.height) / 12.0;
     tensor = b.mass * j2 * Eigen::Matrix3d::Identity();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (tensor + tensor.transpose()));
@@ -150,10 +152,14 @@ std::shared_ptr<Schema> body_schema() {
 
   auto s = std::make_shared<Schema>("CFD body", "A rigid body in the flow (immersed boundary, 6DOF motion of its free DOFs).");
   s->add("name", ValueType::string).required().doc("name (the folder of its motions.csv when there are several bodies)");
-  s->add("shape", ValueType::string).required().one_of({"box", "circle"}).doc("box: a rectangle width x height; circle: radius");
+  s->add("shape", ValueType::string).required().one_of({"box", "circle", "stl"})
+      .doc("box: a rectangle width x height; circle: radius; stl: the section of a closed STL mesh (file) by the plane x = section_x of its frame");
   s->add("width", ValueType::number).unit("m").positive().doc("box: across (case x)");
   s->add("height", ValueType::number).unit("m").positive().doc("box: vertical (case y)");
   s->add("radius", ValueType::number).unit("m").positive().doc("circle");
+  s->add("file", ValueType::string).doc("stl: the mesh (ASCII or binary STL, metres, relative to the case file), closed; its axes x along the span, "
+                                        "y across (case x), z up (case y); the section's centroid is the body origin, placed at centre");
+  s->add("section_x", ValueType::number).unit("m").doc("stl: the cutting plane x in the mesh's frame; default: the middle of its x extent");
   s->add("centre", ValueType::sequence).required().elements(ValueType::number).at_least_items(2).unit("m")
       .doc("[x, y] of the shape's centroid (the body origin) before the initial offsets");
   s->add("mass", ValueType::number).required().unit("kg").positive().doc("mass (per metre of span in 2D)");
@@ -194,6 +200,12 @@ std::vector<BodyOptions> bodies_from_node(const YAML::Node& bodies, const std::s
     if (n["shape"].as<std::string>() == "circle") {
       b.shape = BodyShape::circle;
       b.radius = need("radius");
+    } else if (n["shape"].as<std::string>() == "stl") {
+      b.shape = BodyShape::stl;
+      if (!n["file"]) throw InputError(fmt::format("{}:{}: bodies[{}].file: required for shape 'stl'", file, line, k));
+      b.file = (std::filesystem::path(file).parent_path() / n["file"].as<std::string>()).string();
+      b.section_x = n["section_x"].as<double>(std::nan(""));
+      b.section = load_section(b.file, b.section_x, fmt::format("{}:{}: bodies[{}].file '{}'", file, n["file"].Mark().line + 1, k, b.file));
     } else {
       b.shape = BodyShape::box;
       b.width = need("width");
@@ -269,6 +281,16 @@ std::string validate_bodies(const std::vector<BodyOptions>& bodies, const std::a
       const double c = std::abs(std::cos(b.roll0)), s = std::abs(std::sin(b.roll0));
       ex = 0.5 * (b.width * c + b.height * s);
       ey = 0.5 * (b.width * s + b.height * c);
+    } else if (b.shape == BodyShape::stl) {
+      // the rotated section's extent (symmetric about the centroid, conservatively)
+      ex = ey = 0.0;
+      const double c = std::cos(b.roll0), s = std::sin(b.roll0);
+      for (const auto& g : b.section->segments) {
+        for (const auto& q : g) {
+          ex = std::max(ex, std::abs(c * q.x() - s * q.y()));
+          ey = std::max(ey, std::abs(s * q.x() + c * q.y()));
+        }
+      }
     }
     // a prescribed translation: every position of its table
     auto range = [&](int dof, double initial) {
@@ -315,7 +337,9 @@ nlohmann::json to_json(const BodyOptions& b) {
     }
   }
   return {{"name", b.name},
-          {"shape", b.shape == BodyShape::circle ? "circle" : "box"},
+          {"shape", b.shape == BodyShape::circle ? "circle" : b.shape == BodyShape::stl ? "stl" : "box"},
+          {"file", b.file},
+          {"section_area_m2", b.area()},
           {"width_m", b.width},
           {"height_m", b.height},
           {"radius_m", b.radius},

@@ -60,14 +60,19 @@ dynamics::RigidBodyProperties BodyOptions::properties() const {
 }
 
 double BodyOptions::bounding_radius() const {
+  if (shape == BodyShape::stl) return section->radius;
   return shape == BodyShape::circle ? radius : 0.5 * std::hypot(width, height);
 }
 
-double BodyOptions::area() const { return shape == BodyShape::circle ? kPi * radius * radius : width * height; }
+double BodyOptions::area() const {
+  if (shape == BodyShape::stl) return section->area;
+  return shape == BodyShape::circle ? kPi * radius * radius : width * height;
+}
 
 double signed_distance(const BodyOptions& body, const Pose& pose, const Eigen::Vector3d& point) {
   const Eigen::Vector3d q = pose.rotation.transpose() * (point - pose.origin);  // body axes
   if (body.shape == BodyShape::circle) return std::hypot(q.y(), q.z()) - body.radius;
+  if (body.shape == BodyShape::stl) return body.section->signed_distance(Eigen::Vector2d(q.y(), q.z()));
   // box, infinite along x (2D section): the exact distance to a rectangle
   const double dy = std::abs(q.y()) - 0.5 * body.width, dz = std::abs(q.z()) - 0.5 * body.height;
   const double outside = std::hypot(std::max(dy, 0.0), std::max(dz, 0.0));

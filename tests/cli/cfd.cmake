@@ -42,7 +42,7 @@ endif()
 
 # issue 9: bodies. Bad input exits 2 naming the key; a short roll decay's motions.csv is read by
 # `capsize roll-decay analyze` directly.
-foreach(example roll-decay-box-2d heave-decay-cylinder-2d forced-heave-cylinder-2d)
+foreach(example roll-decay-box-2d heave-decay-cylinder-2d forced-heave-cylinder-2d roll-decay-stl-box-2d)
   capsize_cli_test(cfd_validate_${example} 0 "ok" out validate ${PROJECT_SOURCE_DIR}/examples/cfd/${example}.yaml)
 endforeach()
 capsize_cli_test(cfd_body_outside 2 "bodies\\[0\\] 'box'.*outside the domain" err
@@ -63,6 +63,8 @@ capsize_cli_test(cfd_body_prescribed_short_table 2 "bodies\\[0\\]\\.prescribed\\
                  cfd run ${data}/cfd/body-prescribed-short-table.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cfd-bad)
 capsize_cli_test(cfd_body_prescribed_missing_file 2 "bodies\\[0\\]\\.prescribed\\[0\\]\\.file .*no-such-roll-table.csv" err
                  cfd run ${data}/cfd/body-prescribed-missing-file.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cfd-bad)
+capsize_cli_test(cfd_body_stl_open 2 "body-stl-open.yaml:.*bodies\\[0\\]\\.file .*open-box.stl.*: the mesh is not closed" err
+                 cfd run ${data}/cfd/body-stl-open.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cfd-bad)
 capsize_cli_test(cfd_body_bad_dof 2 "bodies\\[0\\]\\.free: 'twist'" err
                  cfd run ${data}/cfd/body-bad-dof.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cfd-bad)
 if(CAPSIZE_WITH_CFD)

@@ -17,6 +17,8 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,13 +26,14 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "capsize/cfd/body_section.hpp"
 #include "capsize/config/schema.hpp"
 #include "capsize/dynamics/rigid_body.hpp"
 #include "capsize/io/timeseries.hpp"
 
 namespace capsize::cfd {
 
-enum class BodyShape { box, circle };
+enum class BodyShape { box, circle, stl };
 
 /// Degrees of freedom in the order of dynamics::Vector6d: surge, sway, heave, roll, pitch, yaw.
 enum Dof { surge = 0, sway = 1, heave = 2, roll = 3, pitch = 4, yaw = 5 };
@@ -55,6 +58,9 @@ struct BodyOptions {
   double width = 0.0;   ///< box: across (case x), m
   double height = 0.0;  ///< box: vertical (case y), m
   double radius = 0.0;  ///< circle, m
+  std::string file;     ///< stl: the mesh file (as resolved from the case file's folder)
+  double section_x = std::nan("");  ///< stl: the cutting plane, mesh x (NaN: the middle of its extent), m
+  std::shared_ptr<const BodySection> section;  ///< stl: the section, relative to its centroid
   std::array<double, 2> centre{0.0, 0.0};  ///< case [x, y] of the shape's centroid before the offsets, m
   double mass = 0.0;                       ///< kg (per metre of span in 2D)
   std::array<double, 2> cg{0.0, 0.0};      ///< centre of gravity from the centroid, body axes [across, up], m
