@@ -48,6 +48,13 @@ std::string HeavePitchRollModel::validate() const {
                                 std::pair{"heave damping", heave_damping}, std::pair{"pitch damping", pitch_damping}}) {
     if (!(v >= 0.0) || !std::isfinite(v)) return fmt::format("{} must be >= 0 (got {})", name, v);
   }
+  for (double v : {heave_pitch_added_mass, pitch_heave_added_mass, heave_pitch_damping, pitch_heave_damping}) {
+    if (!std::isfinite(v)) return "heave-pitch coupling coefficients must be finite";
+  }
+  if (vertical == VerticalMode::dynamic) {
+    const double det = (load.mass + heave_added_mass) * (pitch_inertia + pitch_added_inertia) - heave_pitch_added_mass * pitch_heave_added_mass;
+    if (!(det > 0.0)) return fmt::format("heave-pitch mass matrix is not positive definite (det {:.4g})", det);
+  }
   if (!std::isfinite(alpha) || !std::isfinite(gamma)) return "roll damping alpha and gamma must be finite";
   if (!wave.calm() && !(encounter_frequency() > 0.0)) {
     return fmt::format("encounter frequency omega_e = {:.4g} rad/s <= 0 (the ship overtakes or rides the waves); "
@@ -79,6 +86,10 @@ nlohmann::json HeavePitchRollModel::to_json() const {
                    {"roll_inertia_kg_m2", roll_inertia},
                    {"heave_damping_N_s_per_m", heave_damping},
                    {"pitch_damping_N_m_s", pitch_damping},
+                   {"heave_pitch_added_mass_kg_m", heave_pitch_added_mass},
+                   {"pitch_heave_added_mass_kg_m", pitch_heave_added_mass},
+                   {"heave_pitch_damping_N_s", heave_pitch_damping},
+                   {"pitch_heave_damping_N_s", pitch_heave_damping},
                    {"alpha_per_s", alpha},
                    {"gamma_s_per_rad2", gamma},
                    {"vertical_mode", to_string(vertical)},
@@ -131,7 +142,7 @@ FloatingPosition calm_floating_position(const HeavePitchRollModel& m) {
 
 std::string HprSimulationOptions::validate() const {
   if (!(duration > 0.0) || !std::isfinite(duration)) return fmt::format("duration must be > 0 s (got {})", duration);
-  for (double v : {heave0, trim0, heel0, heel_rate0}) {
+  for (double v : {heave0, trim0, heel0, heel_rate0, heave_rate0, trim_rate0}) {
     if (!std::isfinite(v)) return "initial conditions must be finite";
   }
   if (!(step >= 0.0) || !std::isfinite(step)) return "step must be >= 0 s";
@@ -163,8 +174,11 @@ LinearPeriods linear_periods(const HeavePitchRollModel& m) {
   p.roll_period = p.gm > 0.0 ? 2.0 * kPi * std::sqrt(m.roll_inertia / (w * p.gm)) : 0.0;
   const double m33 = m.load.mass + m.heave_added_mass, m55 = m.pitch_inertia + m.pitch_added_inertia;
   if (!(m55 > 0.0)) return p;
-  Eigen::Matrix2d a;
-  a << p.c33 / m33, p.c35 / m33, p.c35 / m55, p.c55 / m55;
+  Eigen::Matrix2d mass, stiffness;
+  mass << m33, m.heave_pitch_added_mass, m.pitch_heave_added_mass, m55;
+  stiffness << p.c33, p.c35, p.c35, p.c55;
+  if (!(mass.determinant() > 0.0)) return p;
+  const Eigen::Matrix2d a = mass.inverse() * stiffness;
   Eigen::EigenSolver<Eigen::Matrix2d> es(a);
   std::array<double, 2> om2{es.eigenvalues()(0).real(), es.eigenvalues()(1).real()};
   std::array<Eigen::Vector2d, 2> v{es.eigenvectors().col(0).real(), es.eigenvectors().col(1).real()};
@@ -186,6 +200,15 @@ HprSimulation simulate_heave_pitch_roll(const HeavePitchRollModel& m, const HprS
   out.reference = calm_floating_position(m);
   const double weight = m.load.mass * m.fluid.gravity;
   const double m33 = m.load.mass + m.heave_added_mass, m55 = m.pitch_inertia + m.pitch_added_inertia;
+  // Inverse of the heave-pitch mass matrix [[m33, A35], [A53, m55]].
+  const double det = m33 * m55 - m.heave_pitch_added_mass * m.pitch_heave_added_mass;
+  double i11 = 0.0, i12 = 0.0, i21 = 0.0, i22 = 0.0;
+  if (det > 0.0) {
+    i11 = m55 / det;
+    i12 = -m.heave_pitch_added_mass / det;
+    i21 = -m.pitch_heave_added_mass / det;
+    i22 = m33 / det;
+  }
 
   // Step: the shortest relevant period over 60, and a whole number of steps per output interval.
   double step = o.step;
@@ -229,8 +252,10 @@ HprSimulation simulate_heave_pitch_roll(const HeavePitchRollModel& m, const HprS
       if (m.vertical == VerticalMode::dynamic) {
         dx[0] = x[3];
         dx[1] = x[4];
-        dx[3] = (f.heave - m.heave_damping * x[3]) / m33;
-        dx[4] = (f.pitch - m.pitch_damping * x[4]) / m55;
+        const double fz = f.heave - m.heave_damping * x[3] - m.heave_pitch_damping * x[4];
+        const double my = f.pitch - m.pitch_heave_damping * x[3] - m.pitch_damping * x[4];
+        dx[3] = i11 * fz + i12 * my;
+        dx[4] = i21 * fz + i22 * my;
       }
     }
     dx[2] = x[5];
@@ -238,10 +263,11 @@ HprSimulation simulate_heave_pitch_roll(const HeavePitchRollModel& m, const HprS
     return dx;
   };
 
-  State x{out.reference.height + o.heave0, out.reference.trim + o.trim0, o.heel0, 0.0, 0.0, o.heel_rate0};
+  State x{out.reference.height + o.heave0, out.reference.trim + o.trim0, o.heel0, o.heave_rate0, o.trim_rate0, o.heel_rate0};
   if (m.vertical != VerticalMode::dynamic) {
     x[0] = out.reference.height;
     x[1] = out.reference.trim;
+    x[3] = x[4] = 0.0;
   }
   const auto record = [&](double t, const State& s) {
     double h = s[0], th = s[1];

@@ -3,8 +3,8 @@
 // every instant (hydrostatics/pressure.hpp), so that the restoring follows the wave pass and the
 // ship's own heave and pitch:
 //
-//   (m + A33) h''    = F_Z(h, theta, phi, xi) - m g - B33 h'
-//   (I_yy + A55) th'' = M_bow_up(h, theta, phi, xi) - B55 theta'
+//   (m + A33) h'' + A35 th''    = F_Z(h, theta, phi, xi) - m g - B33 h' - B35 theta'
+//   A53 h'' + (I_yy + A55) th'' = M_bow_up(h, theta, phi, xi) - B53 h' - B55 theta'
 //   I44 phi''         = M_roll(h, theta, phi, xi) - I44 (2 alpha phi' + gamma phi'^3)
 //
 // h: earth height of the CG [m, + up], theta: trim [rad, + bow up], phi: heel [rad, + starboard
@@ -16,10 +16,12 @@
 // -rho g A_wp z + rho g A_wp x_CF theta, -m g GM_L theta and its Taylor-series wave terms Z_W, M_W,
 // -m g GZ(phi) and the wave term of K (Eq. 2.50); the linear and cubic hydrodynamic terms Z_w w,
 // M_q q, K_p p, K_ppp p^3 become the damping B33, B55, alpha, gamma, and Z_wdot, M_qdot, K_pdot the
-// added masses. Roll in the thesis's normalised form (Eq. 2.49): I44 = I_xx - K_pdot, which with the
+// added masses; the heave-pitch couplings A35, A53, B35, B53 (Z_qdot, M_wdot, Z_q, M_w) are those
+// of strip theory when the setup computes them (models/strip_radiation.hpp), else zero. Roll in the thesis's normalised form (Eq. 2.49): I44 = I_xx - K_pdot, which with the
 // added inertia neglected (Sec. 6.3.2.1) is m k_xx^2, or m g GM / omega_phi^2 for a measured omega_phi.
-// Neglected (as in the thesis's reduction to Eq. 2.50 for small motions): the coupling derivatives
-// Z_q, M_w, K_wp, ... (zero here), diffraction and radiation wave forces other than B and A, the
+// Neglected (as in the thesis's reduction to Eq. 2.50 for small motions): the roll couplings
+// K_wp, ... (zero here), the frequency dependence of A and B within one run (constants evaluated
+// at one frequency: no memory-function convolution), diffraction and radiation wave forces other than B and A, the
 // Euler-angle kinematic and gyroscopic terms (second order in the angular rates).
 // Wave position: xi_G(t) = xi_0 - (omega_e / k) t (CG from a trough along the wave direction,
 // wave.hpp), i.e. k xi_G = k xi_0 - omega_e t for head and following seas alike.
@@ -64,6 +66,10 @@ struct HeavePitchRollModel {
   double roll_inertia = 0.0;      ///< I44 = I_xx - K_pdot [kg m^2]
   double heave_damping = 0.0;     ///< B33 = -Z_w [N s/m]
   double pitch_damping = 0.0;     ///< B55 = -M_q [N m s]
+  double heave_pitch_added_mass = 0.0;  ///< A35: heave force per unit theta'' [kg m]
+  double pitch_heave_added_mass = 0.0;  ///< A53: bow-up moment per unit h'' [kg m]
+  double heave_pitch_damping = 0.0;     ///< B35: heave force per unit theta' [N s]
+  double pitch_heave_damping = 0.0;     ///< B53: bow-up moment per unit h' [N s]
   double alpha = 0.0;             ///< roll linear damping [1/s] (term 2 alpha phi')
   double gamma = 0.0;             ///< roll cubic damping [s/rad^2]
   VerticalMode vertical = VerticalMode::dynamic;
@@ -99,6 +105,8 @@ struct HprSimulationOptions {
   double trim0 = 0.0;            ///< initial theta - theta_0 [rad]
   double heel0 = 0.0;            ///< initial roll [rad]
   double heel_rate0 = 0.0;       ///< [rad/s]
+  double heave_rate0 = 0.0;      ///< [m/s]
+  double trim_rate0 = 0.0;       ///< [rad/s]
   double step = 0.0;             ///< RK4 step [s]; 0: the shortest of T_e, T_z, T_theta, T_phi over 40
   double output_interval = 0.02; ///< [s]
   double capsize_angle = 1.2;    ///< |phi| reaching it stops the run [rad]

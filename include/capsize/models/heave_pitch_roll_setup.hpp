@@ -1,10 +1,16 @@
 // The 3DOF heave-pitch-roll model (heave_pitch_roll.hpp) of a ship file with a hull: mass, CG
 // and radii of gyration from a loading condition, the wave from lambda and H (or Ak), speed from
-// Fr, heave/pitch added mass from the Lewis strip estimate unless given, heave/pitch damping as
-// fractions of critical damping of the uncoupled linear modes (the thesis gives no heave/pitch
-// damping; the default 0.2 is an assumption, docs/roll.md), roll damping alpha, gamma as in the
-// 1DOF model (e.g. Table 6-5) and I44 = m k_xx^2 (added inertia neglected, Sec. 6.3.2.1) or
-// m g GM / omega_phi^2 when omega_phi is given.
+// Fr, roll damping alpha, gamma as in the 1DOF model (e.g. Table 6-5) and I44 = m k_xx^2 (added
+// inertia neglected, Sec. 6.3.2.1) or m g GM / omega_phi^2 when omega_phi is given.
+// Heave and pitch added mass and damping (the thesis gives neither), two choices:
+//  - strip (default): frequency-dependent strip theory (models/strip_radiation.hpp: Frank close-
+//    fit sections, STF integrals with the couplings), all at the encounter frequency in waves; in
+//    calm water the heave row (A33, A35, B33, B35) at the heave natural frequency and the pitch row
+//    at the pitch natural frequency, found by fixed-point iteration on the linear eigenproblem;
+//    or every row at `radiation_frequency` when given.
+//  - assumed: Lewis infinite-frequency added masses, no couplings, damping as fractions of
+//    critical damping of the uncoupled linear modes (default 0.2, an assumption).
+// A given heave_added_mass / pitch_added_inertia replaces A33 / A55 in either.
 // Units: SI; heading [rad].
 #pragma once
 
@@ -14,9 +20,14 @@
 #include <nlohmann/json.hpp>
 
 #include "capsize/models/heave_pitch_roll.hpp"
+#include "capsize/models/strip_radiation.hpp"
 #include "capsize/ship/ship.hpp"
 
 namespace capsize::models {
+
+enum class VerticalCoefficients { strip, assumed };
+VerticalCoefficients parse_vertical_coefficients(const std::string& name);  ///< strip | assumed
+std::string to_string(VerticalCoefficients c);
 
 struct HprShipOptions {
   std::string loading;                ///< loading condition (default: the first)
@@ -34,7 +45,11 @@ struct HprShipOptions {
   double pitch_damping_ratio = 0.2;   ///< B55 = 2 zeta sqrt(C55 (I_yy + A55))
   double alpha = 0.0, gamma = 0.0;    ///< roll damping [1/s], [s/rad^2]
   VerticalMode vertical = VerticalMode::dynamic;
-  int strip_stations = 60;
+  int strip_stations = 60;            ///< Lewis added mass (assumed coefficients)
+  VerticalCoefficients coefficients = VerticalCoefficients::strip;
+  std::optional<double> radiation_frequency;  ///< [rad/s]; default: omega_e in waves, natural in calm
+  int radiation_stations = 30;        ///< strip-theory stations
+  int radiation_points = 13;          ///< offsets per half section (panels + 1)
   int hull_stations = 0, hull_waterlines = 0;  ///< > 0: rebuild a generator hull at this resolution (speed)
   std::string validate() const;
 };
@@ -42,6 +57,8 @@ struct HprShipOptions {
 struct HprSetup {
   HeavePitchRollModel model;
   StripAddedMass strip;     ///< the Lewis estimate (computed even when overridden, for the record)
+  VerticalCoefficients coefficients = VerticalCoefficients::strip;
+  StripRadiation heave_row, pitch_row;  ///< strip theory (coefficients == strip): rows 3 and 5 from these
   LinearPeriods periods;    ///< with the model's added masses
   double length = 0.0;      ///< L [m]
   std::string loading;

@@ -40,6 +40,7 @@ inline double crossing_period(const std::vector<double>& t, const std::vector<do
 inline models::HprSetup insean(int hull_stations, int hull_waterlines) {
   const auto ship = ship::load_ship(std::string(CAPSIZE_SOURCE_DIR) + "/examples/ships/onrt-insean.yaml");
   models::HprShipOptions o;
+  o.coefficients = models::VerticalCoefficients::assumed;  // Lewis added masses, no damping
   o.heave_damping_ratio = 0.0;
   o.pitch_damping_ratio = 0.0;
   o.hull_stations = hull_stations;  // 0: the ship file's own hull resolution
