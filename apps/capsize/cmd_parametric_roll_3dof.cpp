@@ -2,7 +2,9 @@
 // of a ship with a hull in regular head or following waves, with restoring and Froude-Krylov
 // forces integrated over the hull mesh at every step (models/heave_pitch_roll.hpp). One Fr gives
 // a time series (--out CSV); a range START:END:STEP gives one run per Fr from the same initial
-// roll, as the INSEAN tests were run (Sec. 6.4, phi_0 = 30 deg), and a response curve.
+// roll, as the INSEAN tests were run (Sec. 6.4, phi_0 = 30 deg), and a response curve; with
+// --direction up|down|both a range is traced by Poincare continuation instead (Sec. 2.6.1: each Fr
+// from the previous steady state, nonlinear/hpr_sweep.hpp), giving `parametric-roll sweep` records.
 // Registered after cmd_parametric_roll.cpp (which creates the parametric-roll group).
 #include <chrono>
 #include <iostream>
@@ -17,6 +19,7 @@
 #include "capsize/io/table.hpp"
 #include "capsize/io/timeseries.hpp"
 #include "capsize/models/heave_pitch_roll_setup.hpp"
+#include "capsize/nonlinear/hpr_sweep.hpp"
 #include "capsize/nonlinear/parametric_roll.hpp"
 #include "capsize/plot/recipes.hpp"
 #include "capsize/ship/ship.hpp"
@@ -27,9 +30,10 @@ namespace capsize::cli {
 namespace {
 
 struct Hpr3Args {
-  std::string ship, loading, fr, mode = "dynamic", profile = "airy", alpha, gamma, out;
+  std::string ship, loading, fr, mode = "dynamic", profile = "airy", alpha, gamma, out, coefficients = "strip", direction;
   double wave_length = 0.0, wave_height = 0.0, ak = 0.0, heading_deg = 0.0, phase_deg = 0.0;
-  std::optional<double> kxx, kyy, omega_phi, a33, a55;
+  std::optional<double> kxx, kyy, omega_phi, a33, a55, radiation_omega;
+  int max_periods = 400;
   double zeta_z = 0.2, zeta_theta = 0.2;
   double duration = 0.0, periods = 100.0, phi0_deg = 30.0, heave0 = 0.0, trim0_deg = 0.0, dt = 0.05, step = 0.0;
   double capsize_deg = 70.0;
@@ -105,8 +109,17 @@ void register_simulate_3dof(CLI::App* group) {
   c->add_option("--gamma", a->gamma, "roll cubic damping gamma [s/rad^2]: a number or Fr:value pairs");
   c->add_option("--heave-added-mass", a->a33, "A33 [kg] (default: Lewis strip estimate)");
   c->add_option("--pitch-added-inertia", a->a55, "A55 [kg m^2] (default: Lewis strip estimate)");
-  c->add_option("--heave-damping-ratio", a->zeta_z, "heave damping as a fraction of critical")->capture_default_str();
-  c->add_option("--pitch-damping-ratio", a->zeta_theta, "pitch damping as a fraction of critical")->capture_default_str();
+  c->add_option("--vertical-coefficients", a->coefficients,
+                 "heave/pitch added mass and damping: strip (Frank sections + STF strip theory at omega_e) or assumed "
+                 "(Lewis infinite-frequency added mass, damping ratios below)")
+      ->check(CLI::IsMember({"strip", "assumed"}))
+      ->capture_default_str();
+  c->add_option("--radiation-frequency", a->radiation_omega, "strip theory: evaluate at this frequency [rad/s] instead of omega_e");
+  c->add_option("--heave-damping-ratio", a->zeta_z, "assumed coefficients: heave damping as a fraction of critical")->capture_default_str();
+  c->add_option("--pitch-damping-ratio", a->zeta_theta, "assumed coefficients: pitch damping as a fraction of critical")->capture_default_str();
+  c->add_option("--direction", a->direction, "with a Fr range: Poincare continuation up, down or both (each Fr from the previous steady state)")
+      ->check(CLI::IsMember({"up", "down", "both"}));
+  c->add_option("--max-periods", a->max_periods, "continuation: most encounter periods per Fr (--periods is the least)")->capture_default_str();
   c->add_option("--duration", a->duration, "simulated time [s] (default: --periods encounter periods)");
   c->add_option("--periods", a->periods, "encounter periods to simulate when --duration is not given")->capture_default_str();
   c->add_option("--phi0", a->phi0_deg, "initial roll [deg] (the INSEAN tests started from 30)")->capture_default_str();
@@ -139,6 +152,8 @@ void register_simulate_3dof(CLI::App* group) {
     o.omega_phi = a->omega_phi;
     o.heave_added_mass = a->a33;
     o.pitch_added_inertia = a->a55;
+    o.coefficients = models::parse_vertical_coefficients(a->coefficients);
+    o.radiation_frequency = a->radiation_omega;
     o.heave_damping_ratio = a->zeta_z;
     o.pitch_damping_ratio = a->zeta_theta;
     o.hull_stations = a->hull_stations;
@@ -148,6 +163,39 @@ void register_simulate_3dof(CLI::App* group) {
     if (!(a->periods > 0.0)) throw InputError("simulate-3dof: --periods must be > 0");
     if (a->summary_periods < 1) throw InputError("simulate-3dof: --summary-periods must be >= 1");
 
+    if (!a->direction.empty()) {
+      // Poincare continuation: the same records as `parametric-roll sweep`.
+      nonlinear::HprSweepOptions so;
+      so.up = a->direction != "down";
+      so.down = a->direction != "up";
+      so.initial_roll = deg_to_rad(a->phi0_deg);
+      so.min_periods = static_cast<int>(std::lround(a->periods));
+      so.max_periods = a->max_periods;
+      so.capsize_angle = deg_to_rad(a->capsize_deg);
+      ProgressReporter progress("simulate-3dof continuation", frs.size() * (so.up && so.down ? 2 : 1));
+      so.progress = [&progress](std::size_t, std::size_t) { progress.tick(); };
+      const auto model_at = [&](double fr) {
+        o.froude = fr;
+        o.alpha = alpha(fr);
+        o.gamma = gamma(fr);
+        return models::hpr_model_from_ship(ship, o).model;
+      };
+      const auto pts = nonlinear::hpr_poincare_sweep(model_at, frs, so);
+      if (a->json) {
+        print_json({{"points", nonlinear::to_json(pts)},
+                    {"input", {{"ship", a->ship}, {"loading", a->loading}, {"fr", a->fr}, {"mode", a->mode}, {"direction", a->direction},
+                               {"vertical_coefficients", a->coefficients}, {"wave_length_m", o.wave_length}, {"wave_height_m", o.wave_height},
+                               {"heading_deg", a->heading_deg}, {"phi0_deg", a->phi0_deg}, {"capsize_angle_deg", a->capsize_deg}}}});
+        return;
+      }
+      io::Table t({"Fr", "amplitude [deg]", "direction", "stable", "capsized", "periods"});
+      for (const auto& p : pts) {
+        t.add_row({io::format_number(p.fr, 4), io::format_number(p.amplitude_deg, 4), p.direction, p.stable ? "yes" : "no",
+                   p.capsized ? "yes" : "no", std::to_string(p.periods)});
+      }
+      std::cout << t.str();
+      return;
+    }
     nlohmann::json points = nlohmann::json::array();
     nlohmann::json last;
     io::Table table({"Fr", "omega_e [rad/s]", "heave amp [m]", "z/A", "pitch amp [deg]", "theta/Ak", "roll amp [deg]", "capsized"});
@@ -225,7 +273,7 @@ void register_simulate_3dof(CLI::App* group) {
       nlohmann::json j{{"points", points},
                        {"input", {{"ship", a->ship}, {"loading", a->loading}, {"fr", a->fr}, {"mode", a->mode},
                                   {"wave_length_m", o.wave_length}, {"wave_height_m", o.wave_height}, {"heading_deg", a->heading_deg},
-                                  {"phi0_deg", a->phi0_deg}, {"heave_damping_ratio", a->zeta_z}, {"pitch_damping_ratio", a->zeta_theta},
+                                  {"phi0_deg", a->phi0_deg}, {"vertical_coefficients", a->coefficients}, {"heave_damping_ratio", a->zeta_z}, {"pitch_damping_ratio", a->zeta_theta},
                                   {"capsize_angle_deg", a->capsize_deg}}}};
       if (!last.is_null()) j["setup"] = last;
       if (!a->out.empty()) j["file"] = a->out;

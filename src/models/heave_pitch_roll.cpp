@@ -175,7 +175,10 @@ LinearPeriods linear_periods(const HeavePitchRollModel& m) {
   const double m33 = m.load.mass + m.heave_added_mass, m55 = m.pitch_inertia + m.pitch_added_inertia;
   if (!(m55 > 0.0)) return p;
   Eigen::Matrix2d mass, stiffness;
-  mass << m33, m.heave_pitch_added_mass, m.pitch_heave_added_mass, m55;
+  // The symmetric part of the mass matrix: the antisymmetric forward-speed terms of strip theory
+  // (+-U B33 / w^2) do no work and are left out of the undamped periods.
+  const double coupling = 0.5 * (m.heave_pitch_added_mass + m.pitch_heave_added_mass);
+  mass << m33, coupling, coupling, m55;
   stiffness << p.c33, p.c35, p.c35, p.c55;
   if (!(mass.determinant() > 0.0)) return p;
   const Eigen::Matrix2d a = mass.inverse() * stiffness;

@@ -15,3 +15,11 @@ capsize_cli_test(parametric_roll_3dof_bad_fr 2 "--fr: expected" err
 capsize_cli_test(parametric_roll_3dof_quasi_static 0 "\"vertical_mode\": \"quasi-static\"" json
                  parametric-roll simulate-3dof --ship ${insean} --fr 0.2 --ak 0.115 --alpha 0.31 --periods 1 --mode quasi-static
                  --hull-stations 20 --hull-waterlines 8 --json)
+capsize_cli_test(parametric_roll_3dof_continuation 0 "\"direction\": \"down\"" json
+                 parametric-roll simulate-3dof --ship ${insean} --fr 0.2:0.3:0.1 --ak 0.115 --periods 4 --max-periods 6 --direction both
+                 --hull-stations 20 --hull-waterlines 8 --json)
+capsize_cli_test(parametric_roll_3dof_assumed 0 "\"vertical_coefficients\": \"assumed\"" json
+                 parametric-roll simulate-3dof --ship ${insean} --fr 0.2 --ak 0.115 --periods 1 --vertical-coefficients assumed
+                 --hull-stations 20 --hull-waterlines 8 --json)
+capsize_cli_test(parametric_roll_3dof_strip 0 "\"b33_N_s_per_m\"" json
+                 parametric-roll simulate-3dof --ship ${insean} --fr 0.2 --ak 0.115 --periods 1 --hull-stations 20 --hull-waterlines 8 --json)

@@ -152,7 +152,8 @@ namespace capsize::models {
 /// Linear estimate of the vertical natural periods at the calm upright floating position:
 /// stiffness C33 = rho g A_wp, C35 = rho g A_wp (LCF - LCG), C55 = m g GM_L + rho g A_wp (LCF - LCG)^2
 /// (from hydrostatics_at: waterplane area, LCF, GM_L; h up, theta bow up), mass
-/// diag(m + A33, I_yy + A55); the two eigenmodes of M^-1 C. Roll: T = 2 pi sqrt(I44 / (m g GM)).
+/// [[m + A33, A35s], [A35s, I_yy + A55]] with A35s = (A35 + A53) / 2 (the symmetric part); the two
+/// eigenmodes of M^-1 C. Roll: T = 2 pi sqrt(I44 / (m g GM)).
 struct LinearPeriods {
   double c33 = 0.0, c35 = 0.0, c55 = 0.0;  ///< [N/m], [N], [N m]
   double gm = 0.0, gm_l = 0.0;             ///< [m]

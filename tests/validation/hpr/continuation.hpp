@@ -14,8 +14,8 @@
  * GM_a = 2 e0 a / (pi T). The one departure: the 1DOF excitation is linear in phi, the box's is
  * sin(phi)/cos^2(phi) = phi (1 + 5 phi^2 / 6 + ...): 3 % stronger at 11 deg.
  * Short variant: Fr 0.21, 0.24, 0.27 upward, 60..160 periods; the slow variant
- * (continuation_slow_test.cpp) sweeps Fr 0.22..0.32 up and down, 100..600 periods, through the
- * hysteresis at the zone's upper edge (the hardening GZ keeps the large state when Fr rises).
+ * (continuation_slow_test.cpp) sweeps Fr 0.22..0.28 up and down, 100..600 periods (its comment
+ * says why the fold at Fr 0.30 is left out).
  * Criterion: at every converged Fr the 3DOF and 1DOF steady amplitudes agree within 5 % + 0.2 deg (the
  * excitation departure above, and the mesh's piecewise-linear waterline: 24 stations over half a
  * wave, ~0.2 % in the wave integral), both stable, the same capsize verdicts; the sweep shape
