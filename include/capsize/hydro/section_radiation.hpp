@@ -20,7 +20,7 @@
 //
 // Limits: irregular frequencies (the interior Dirichlet eigenvalues of the section) spoil the
 // solution near them; the first lies at omega^2 B / (2 g) ~ (pi / 2) coth(pi T / B) for a
-// rectangle (2.2 for B/T = 3.6), above the range the strip theory uses here. nu must be > 0.
+// rectangle (2.1 for the INSEAN midship section, B/T = 3.4), above the range the strip theory uses here. nu must be > 0.
 // Units: SI; offsets [m], omega [rad/s], a33 [kg/m], b33 [N s/m^2].
 #pragma once
 
