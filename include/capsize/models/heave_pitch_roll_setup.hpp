@@ -49,7 +49,7 @@ struct HprShipOptions {
   VerticalCoefficients coefficients = VerticalCoefficients::strip;
   std::optional<double> radiation_frequency;  ///< [rad/s]; default: omega_e in waves, natural in calm
   int radiation_stations = 30;        ///< strip-theory stations
-  int radiation_points = 13;          ///< offsets per half section (panels + 1)
+  int radiation_points = 25;          ///< offsets per half section (panels + 1); 13 rounds a hard chine (B33 +11 %)
   int hull_stations = 0, hull_waterlines = 0;  ///< > 0: rebuild a generator hull at this resolution (speed)
   std::string validate() const;
 };
