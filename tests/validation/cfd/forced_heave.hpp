@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <span>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -43,6 +44,35 @@ struct ForcedHeaveResult {
   double r_over_dx = 0.0;
   std::vector<double> t, fz;  ///< motions.csv's t and F_z (3D: per metre of span, as 2D's)
 };
+
+/// Least squares y = c0 + c1 sin(omega t) + c2 cos(omega t): (c0, c1, c2).
+inline Eigen::Vector3d fit_first_harmonic(const std::vector<double>& t, const std::vector<double>& y, double omega) {
+  Eigen::MatrixXd a(static_cast<Eigen::Index>(t.size()), 3);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(t.size()));
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const auto i = static_cast<Eigen::Index>(k);
+    a(i, 0) = 1.0;
+    a(i, 1) = std::sin(omega * t[k]);
+    a(i, 2) = std::cos(omega * t[k]);
+    b[i] = y[k];
+  }
+  return a.colPivHouseholderQr().solve(b);
+}
+
+/// A probe's first-harmonic amplitude about the still level (the probes record the absolute
+/// surface height) over t >= from, trapezoidal in t because the time steps are adaptive.
+inline double probe_amplitude(std::span<const double> t, std::span<const double> eta, double level, double omega, double from) {
+  double sc = 0, ss = 0, span = 0;
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    if (t[k - 1] < from) continue;
+    const double h = t[k] - t[k - 1];
+    const double e0 = eta[k - 1] - level, e1 = eta[k] - level;
+    sc += 0.5 * h * (e0 * std::cos(omega * t[k - 1]) + e1 * std::cos(omega * t[k]));
+    ss += 0.5 * h * (e0 * std::sin(omega * t[k - 1]) + e1 * std::sin(omega * t[k]));
+    span += h;
+  }
+  return 2.0 * std::hypot(sc, ss) / span;
+}
 
 inline ForcedHeaveResult run_forced_heave(const ForcedHeave& f) {
   auto c = example_case("heave-decay-cylinder-2d.yaml");
@@ -95,33 +125,13 @@ inline ForcedHeaveResult run_forced_heave(const ForcedHeave& f) {
     const double mid = 0.5 * (t[k] + t[k - 1]);
     if (mid >= ramp) { tm.push_back(mid); fm.push_back(fz[k]); }
   }
-  Eigen::MatrixXd a(static_cast<Eigen::Index>(tm.size()), 3);
-  Eigen::VectorXd y(static_cast<Eigen::Index>(tm.size()));
-  for (std::size_t k = 0; k < tm.size(); ++k) {
-    const auto i = static_cast<Eigen::Index>(k);
-    a(i, 0) = 1.0;
-    a(i, 1) = std::sin(omega * tm[k]);
-    a(i, 2) = std::cos(omega * tm[k]);
-    y[i] = fm[k];
-  }
-  const Eigen::Vector3d coef = a.colPivHouseholderQr().solve(y);
+  const Eigen::Vector3d coef = fit_first_harmonic(tm, fm, omega);
   // radiated wave amplitude at the probes over the last period (the waves reach them late)
   {
     const auto th = s.history.column("t");
     for (const char* probe : {"eta_1", "eta_2"}) {
       const auto eta = s.history.column(probe);
-      // first Fourier coefficient of the elevation about the still level (the probes record the
-      // absolute surface height), trapezoidal in t because the time steps are adaptive
-      double sc = 0, ss = 0, span = 0;
-      for (std::size_t k = 1; k < th.size(); ++k) {
-        if (th[k - 1] < c.end_time - period) continue;
-        const double h = th[k] - th[k - 1];
-        const double e0 = eta[k - 1] - c.level, e1 = eta[k] - c.level;
-        sc += 0.5 * h * (e0 * std::cos(omega * th[k - 1]) + e1 * std::cos(omega * th[k]));
-        ss += 0.5 * h * (e0 * std::sin(omega * th[k - 1]) + e1 * std::sin(omega * th[k]));
-        span += h;
-      }
-      out.wave_ratio = 2.0 * std::hypot(sc, ss) / span / f.amplitude;
+      out.wave_ratio = probe_amplitude(th, eta, c.level, omega, c.end_time - period) / f.amplitude;
       std::printf("%s: radiated wave / heave amplitude %.4f\n", probe, out.wave_ratio);
     }
   }
