@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <string>
 
 #include <fmt/format.h>
 
@@ -25,18 +23,6 @@ Eigen::Vector3d point(double x, double y) { return {0.0, x, y}; }  // case plane
 
 ImmersedBodies::ImmersedBodies(const CaseOptions& c, const BodyGrid& grid, std::function<double(double)> rho)
     : g_(grid), rho_(std::move(rho)), gravity_(c.gravity), eps_(std::max(grid.dx, grid.dy)), rho_rigid_(kRigid * c.water.density) {
-  // SCRATCH: CAPSIZE_SCRATCH_EDGE = "smooth:<half-width in cells>" or "cut:<samples per side>"
-  if (const char* e = std::getenv("CAPSIZE_SCRATCH_EDGE")) {
-    const std::string s(e);
-    const auto colon = s.find(':');
-    const double v = std::stod(s.substr(colon + 1));
-    if (s.substr(0, colon) == "cut") {
-      samples_ = static_cast<int>(v);
-      eps_ = 0.5 * std::hypot(grid.dx, grid.dy);
-    } else {
-      eps_ = v * std::max(grid.dx, grid.dy);
-    }
-  }
   for (const auto& b : c.bodies) {
     motions_.emplace_back(b, c.gravity);
     density_.push_back(b.mass / b.area());
@@ -63,21 +49,6 @@ double ImmersedBodies::face_density(double x, double y, double rho_fluid) const 
 // level set's, so the region's edge is as smooth as the free surface).
 double ImmersedBodies::chi(const BodyOptions& b, const Pose& pose, double x, double y) const {
   const double d = -signed_distance(b, pose, point(x, y));
-  if (samples_ > 0) {
-    // cut cell: the fraction of the face's control volume (dx x dy about it) inside the body, from
-    // samples_^2 points; a face farther than the half-diagonal from the surface is all in or out
-    if (d <= -eps_) return 0.0;
-    if (d >= eps_) return 1.0;
-    int inside = 0;
-    const double n = samples_;
-    for (int jj = 0; jj < samples_; ++jj) {
-      for (int ii = 0; ii < samples_; ++ii) {
-        const double px = x + ((ii + 0.5) / n - 0.5) * g_.dx, py = y + ((jj + 0.5) / n - 0.5) * g_.dy;
-        if (signed_distance(b, pose, point(px, py)) < 0.0) ++inside;
-      }
-    }
-    return inside / (n * n);
-  }
   if (d < -eps_) return 0.0;
   if (d > eps_) return 1.0;
   return 0.5 * (1.0 + d / eps_ + std::sin(kPi * d / eps_) / kPi);

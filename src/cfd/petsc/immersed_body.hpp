@@ -113,7 +113,6 @@ class ImmersedBodies {
   std::function<double(double)> rho_;
   double gravity_ = 9.81;
   double eps_ = 0.0;  ///< half-width of the solid fraction, m
-  int samples_ = 0;   ///< cut cell: sample points per side of a face's control volume (0: smoothed)
   double rho_rigid_ = 0.0;  ///< a constrained body's density in the pressure solve, kg/m^3
   std::vector<BodyMotion> motions_;
   std::vector<double> density_;  ///< each body's uniform density: mass / area, kg/m^3
