@@ -88,6 +88,7 @@ class Simulation {
     for (Vec* l : {&ul_, &vl_, &phil_, &phihl_, &pl_, &phi0l_}) CAPSIZE_PETSC(DMCreateLocalVector(da_, l));
     CAPSIZE_PETSC(DMCreateGlobalVector(dap_, &p_));
     CAPSIZE_PETSC(DMCreateGlobalVector(dap_, &b_));
+    CAPSIZE_PETSC(DMCreateGlobalVector(dap_, &p_stage_));
     CAPSIZE_PETSC(DMCreateMatrix(dap_, &a_));
     CAPSIZE_PETSC(MatSetOption(a_, MAT_SPD, PETSC_FALSE));
     CAPSIZE_PETSC(MatNullSpaceCreate(PETSC_COMM_WORLD, PETSC_TRUE, 0, nullptr, &null_));
@@ -127,7 +128,7 @@ class Simulation {
     MatNullSpaceDestroy(&null_);
     MatDestroy(&a_);
     for (Vec* g : {&u_, &v_, &phi_, &phi_n_, &un_, &vn_, &ru_, &rv_, &w1_, &w2_, &rphi_, &phi0_, &ul_, &vl_, &phil_,
-                   &phihl_, &pl_, &phi0l_, &p_, &b_}) {
+                   &phihl_, &pl_, &phi0l_, &p_, &b_, &p_stage_}) {
       VecDestroy(g);
     }
     DMDestroy(&dap_);
@@ -200,7 +201,7 @@ class Simulation {
   double sampled_volume();
   void momentum_rhs(Vec ru, Vec rv);
   void assemble_pressure();
-  void project(double dt, int step);
+  void project(double dt, int step, bool increment = false);
   void open_top_predict();
   void open_top_correct(double dt, PetscScalar** p, PetscScalar** f);
   void open_sides_predict();
@@ -231,6 +232,7 @@ class Simulation {
       rv_ = nullptr, w1_ = nullptr, w2_ = nullptr, rphi_ = nullptr, phi0_ = nullptr;
   Vec ul_ = nullptr, vl_ = nullptr, phil_ = nullptr, phihl_ = nullptr, pl_ = nullptr, phi0l_ = nullptr;
   Vec p_ = nullptr, b_ = nullptr;
+  Vec p_stage_ = nullptr;  ///< the stage's pressure before a coupling sub-iteration's increment
   Mat a_ = nullptr;
   MatNullSpace null_ = nullptr;
   KSP ksp_ = nullptr;
@@ -572,8 +574,12 @@ void Simulation::assemble_pressure() {
 }
 
 // Projection of (u_, v_) onto divergence-free fields: -div(grad p / rho) = -div u* / dt, then
-// u = u* - dt grad p / rho on every interior face.
-void Simulation::project(double dt, int step) {
+// u = u* - dt grad p / rho on every interior face. An `increment` (a coupling sub-iteration's
+// re-projection of a field already projected once) solves for the pressure increment from a zero
+// guess and adds it to the stage's pressure: started from the full pressure, CG with hypre
+// stopped with DIVERGED_INDEFINITE_PC (the Jung box, 360 x 64, step 32), and p_ was left holding
+// the last increment (what the pressure probes then sampled).
+void Simulation::project(double dt, int step, bool increment) {
   open_top_predict();
   open_sides_predict();
   to_local(u_, ul_, Kind::u);
@@ -598,7 +604,14 @@ void Simulation::project(double dt, int step) {
   }
   open_sides_rhs();
   if (!top_.active() && !sides_->active()) CAPSIZE_PETSC(MatNullSpaceRemove(null_, b_));
+  PetscBool nonzero_guess = PETSC_TRUE;
+  if (increment) {
+    CAPSIZE_PETSC(VecCopy(p_, p_stage_));
+    CAPSIZE_PETSC(KSPGetInitialGuessNonzero(ksp_, &nonzero_guess));
+    CAPSIZE_PETSC(KSPSetInitialGuessNonzero(ksp_, PETSC_FALSE));
+  }
   CAPSIZE_PETSC(KSPSolve(ksp_, b_, p_));
+  if (increment) CAPSIZE_PETSC(KSPSetInitialGuessNonzero(ksp_, nonzero_guess));
   KSPConvergedReason reason{};
   CAPSIZE_PETSC(KSPGetConvergedReason(ksp_, &reason));
   PetscInt its = 0;
@@ -631,6 +644,7 @@ void Simulation::project(double dt, int step) {
   CAPSIZE_PETSC(DMDAVecRestoreArray(da_, pl_, &p));
   CAPSIZE_PETSC(DMDAVecRestoreArray(da_, v_, &v));
   CAPSIZE_PETSC(DMDAVecRestoreArray(da_, u_, &u));
+  if (increment) CAPSIZE_PETSC(VecAXPY(p_, 1.0, p_stage_));  // the stage's pressure with the increment
 }
 
 // The open top's predictor: zero normal gradient, v*_top = v* on the top row of faces inside.
@@ -1123,7 +1137,7 @@ RunSummary Simulation::run(const RunOptions& run) {
       // issue 9: coupling sub-iterations (light bodies): rigid velocity imposed, projected again
       for (int it = 0; it < bodies_->sub_iterations(); ++it) {
         bodies_->subiterate(u_, v_, dt, it);
-        project(dt, step + 1);
+        project(dt, step + 1, true);
       }
       if (stage == 0) bodies_->predictor(u_, v_, dt);  // issue 9: predicted rigid velocity in the bodies
     }
