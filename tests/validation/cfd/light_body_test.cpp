@@ -118,7 +118,7 @@ TEST(CfdLightBody, HeaveDecayCylinder) {
 //    the splitting of the projection and the rigid constraint (docs/validation/cfd.md, "Light
 //    bodies": in this tank 0.454 at 0.01 s and 0.541 at 0.005 s, +19 %); iterated, the constraint
 //    and the divergence-free field agree within each stage and the ratio no longer depends on dt
-//    (measured 0.674 and 0.676, +0.3 %); 3 % is ten times that and a sixth of the one-pass change.
+//    (measured 0.6741 and 0.6755, +0.21 %); 3 % is ten times that and a sixth of the one-pass change.
 //    The iterated ratio is further from Frank's 0.472, not closer: the time-converged error of this
 //    grid (docs/validation/cfd.md), which the one-pass splitting's damping at 0.01 s had hidden.
 TEST(CfdLightBody, CouplingSubIterationsDtInsensitive) {
