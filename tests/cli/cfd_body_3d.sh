@@ -12,12 +12,10 @@
 set -euo pipefail
 mpiexec=$1; capsize=$2; case_file=$3; work=$4
 "$(dirname "$0")/cfd_mpi_resume_runs.sh" "$mpiexec" "$capsize" "$case_file" "$work" 0.1 0.05
-python3 - "$work" <<'PY'
-import csv, sys
+PYTHONPATH="$(dirname "$0")" python3 - "$work" <<'PY'
+import sys
+from cfd_compare_csv import table
 work = sys.argv[1]
-def table(p):
-    rows = [r for r in csv.reader(open(p)) if r and not r[0].startswith('#')]
-    return rows[0], [list(map(float, r)) for r in rows[1:]]
 ok = True
 for body in ("box", "ball"):
     names, a = table(f"{work}/one/{body}/motions.csv")

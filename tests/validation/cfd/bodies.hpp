@@ -46,6 +46,19 @@ inline CaseOptions at_rest_case(const std::string& example, const Tank& t, doubl
   return c;
 }
 
+/// The roll-decay box upright with a settle of 0.6 s at rate 10 (CfdFloatingBody.SettledStaysAtDraft,
+/// and as a 3D prism CfdBodies3D.SettledPrismStaysAtDraft): a 1.0 m x 0.75 m tank, 0.5 m of water,
+/// 32 x 24 (3.2 cells across the draft), max_dt 0.0025 s, 1.2 s. The CG floats at 0.45 m.
+inline CaseOptions settled_box_case(double settle = 0.6, double end = 1.2) {
+  auto c = at_rest_case("roll-decay-box-2d.yaml", {.upper = {1.0, 0.75}, .cells = {32, 24}, .level = 0.5}, end, 0.0025);
+  auto& b = c.bodies[0];
+  b.centre = {0.5, 0.5};
+  b.settle_time = settle;
+  b.settle_rate = 10.0;
+  c.sample_interval = 0.01;
+  return c;
+}
+
 struct AtRest {
   RunSummary run;
   double worst_heave = 0.0;  ///< m, max |z - z0| of the body's CG
@@ -62,6 +75,35 @@ inline void run_at_rest(const CaseOptions& c, double z0, std::initializer_list<c
   for (const double z : m.column("z")) out->worst_heave = std::max(out->worst_heave, std::abs(z - z0));
   for (const char* angle : angles)
     for (const double a : m.column(angle)) out->worst_angle = std::max(out->worst_angle, std::abs(a));
+}
+
+/// A settled body's record (bodies[].settle): its CG height at the release (the first sample at or
+/// after settle_time), the largest |z - z0| after it, the mean of the last 0.1 s before end_time,
+/// and the largest |roll| over the whole run.
+struct Settled {
+  double release = std::nan("");  ///< m, CG height at the release
+  double worst = 0.0;             ///< m, max |z - z0| from the release on
+  double late = 0.0;              ///< m, mean CG height over the last 0.1 s
+  double worst_roll = 0.0;        ///< deg
+};
+
+inline Settled measure_settled(const io::TimeSeries& m, double settle_time, double end_time, double z0) {
+  Settled r;
+  const auto t = m.column("t"), z = m.column("z"), roll = m.column("roll");
+  int n_late = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    r.worst_roll = std::max(r.worst_roll, std::abs(roll[k]));
+    if (t[k] < settle_time - 1e-9) continue;  // the settle
+    if (std::isnan(r.release)) r.release = z[k];
+    r.worst = std::max(r.worst, std::abs(z[k] - z0));
+    if (t[k] > end_time - 0.1) {
+      r.late += z[k];
+      ++n_late;
+    }
+  }
+  EXPECT_GT(n_late, 0);
+  if (n_late > 0) r.late /= n_late;
+  return r;
 }
 
 struct Decay {

@@ -19,6 +19,13 @@
 //    pressure CG stops at a relative residual of 1e-9 and the AMG hierarchies differ between the
 //    2D and the 3D matrix (the flow-only Cfd2DAs3D sees 1e-11 m); a wrong axis, sign or missing
 //    face type gives differences of the order of the motion (mm, degrees).
+// 3. A settled 3D box (bodies[].settle in the 3D solver): the box of CfdFloatingBody.
+//    SettledStaysAtDraft as a prism through both z walls (2 cells across z), 3.2 cells across the
+//    draft, settle 0.6 s at rate 10, then 0.3 s free (heave and roll), max_dt 0.004 s. Criterion (the
+//    issue's and the 2D test's): after the release the CG within 1 % of d of its hydrostatic height,
+//    the mean of the last 0.1 s within 0.5 % of d of the height at the release, roll < 0.1 deg.
+//    A closed box in a 3D tank is not checked here: at the CI's 3.3 cells across the draft its
+//    settled equilibrium is itself about 1 % of d above Archimedes' (docs/validation/cfd.md).
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -50,6 +57,25 @@ TEST(CfdBodies3D, FloatingBoxStaysAtDraft) {
               0.3 / c.dx(), 1e3 * r.worst_heave, 100 * r.worst_heave / draft, r.worst_angle, r.run.steps, r.run.wall_seconds);
   EXPECT_LT(r.worst_heave, 0.01 * draft);
   EXPECT_LT(r.worst_angle, 0.1);
+}
+
+TEST(CfdBodies3D, SettledPrismStaysAtDraft) {
+  auto c = section_as_3d(settled_box_case(0.6, 0.9));
+  c.max_dt = 0.004;  // 225 steps for the CI's 2 s of CPU (0.0025 s: 360 steps, 0.79 % of d, 2.6 s)
+  const auto& b = c.bodies[0];
+  ASSERT_TRUE(c.validate().empty()) << c.validate();
+  const auto s = run_case(c);
+  ASSERT_EQ(s.dimensions, 3);
+  ASSERT_EQ(s.motions.size(), 1u);
+  const double draft = 0.1, z0 = 0.45;
+  const auto r = measure_settled(s.motions[0], b.settle_time, c.end_time, z0);
+  std::printf("3D box prism settled %.2g s: at release %+.3f %% of d, after it max |dz| = %.3g mm (%.2f %% of d), drift %+.3f %% of d, "
+              "max |roll| = %.2g deg, %d steps, %.3g s\n",
+              b.settle_time, 100 * (r.release - z0) / draft, 1e3 * r.worst, 100 * r.worst / draft, 100 * (r.late - r.release) / draft,
+              r.worst_roll, s.steps, s.wall_seconds);
+  EXPECT_LT(r.worst, 0.01 * draft);
+  EXPECT_LT(std::abs(r.late - r.release), 0.005 * draft);
+  EXPECT_LT(r.worst_roll, 0.1);
 }
 
 TEST(CfdBodies3D, SectionAs3DReproduces2D) {

@@ -1,10 +1,20 @@
 // Heave decay of a half-immersed circular cylinder at r/dx = 16 (slow; the CI variant is in
-// floating_body_test.cpp, which cites the sources). Linear potential theory (Ursell 1949, see
-// ursell_heave.hpp) for the period and the decay of the first overshoot. Criterion (the issue's):
-// period within 5 %, first overshoot / release offset within 20 % of theory. The domain is
-// 1.6 m x 0.8 m (walls 0.7 m from the body), water 0.4 m deep, 0.8 s: the crossings used lie before
-// the radiated waves come back from the walls.
+// floating_body_test.cpp, which cites the sources). References, both linear potential theory with
+// Ursell's (1949) coefficients (ursell_heave.hpp): the single-mode damped oscillation at the natural
+// frequency (T_d = 0.7199 s, each half-period peak ratio exp(-pi zeta / sqrt(1 - zeta^2)) = 0.594),
+// and the full linear transient of Maskell & Ursell (1970) (ursell_heave_decay: A33 and B33 over all
+// frequencies), its record measured by the same zero crossings and peaks as the CFD's.
+// Criteria (the issue's): the period (twice the mean spacing of the crossings before 1.5 s) within
+// 5 % of both, and every successive peak ratio before 1.5 s within 20 % of the single-mode 0.594;
+// the first overshoot also within 20 % of the transient's. The later transient ratios (0.475,
+// 0.701: they alternate through the low-frequency A33 and B33, K a < 0.3, i.e. waves longer than
+// 2 m, which a tank of this size cannot hold) are printed, not checked (docs/validation/cfd.md).
+// Tank 4.8 m x 1.2 m, 0.8 m of water (walls 2.3 m from the body: the fastest long waves, sqrt(g h)
+// = 2.8 m/s, are back after 1.6 s): the 1.6 m x 0.8 m tank of the first version (walls 0.7 m
+// away, 0.4 m deep) put the second trough at 0.93 of the first overshoot.
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -22,28 +32,44 @@ using namespace capsize::cfd::testing;
 
 TEST(CfdFloatingBodySlow, HeaveDecayCylinderFine) {
   auto c = example_case("heave-decay-cylinder-2d.yaml");
-  c.upper = {1.6, 0.8};
-  c.level = 0.4;
-  c.bodies[0].centre = {0.8, 0.4};
-  c.cells = {256, 128};
-  c.end_time = 0.8;
+  c.upper = {4.8, 1.2};
+  c.level = 0.8;
+  c.bodies[0].centre = {2.4, 0.8};
+  c.cells = {768, 192};
+  const double t_max = 1.5;
+  c.end_time = t_max;
   c.probes.clear();
   const auto s = run_case(c);
   const auto t = s.motions[0].column("t"), y = s.motions[0].column("z");
   UrsellHeave coef;
   const double ka = ursell_natural_ka(&coef);
-  const double r = c.bodies[0].radius;
+  const double r = c.bodies[0].radius, x0 = std::abs(c.bodies[0].heave0);
   const double zeta = coef.damping / (2.0 * (1.0 + coef.added_mass));
   const double period = 2 * M_PI / std::sqrt(ka * c.gravity / r) / std::sqrt(1 - zeta * zeta);
   const double ratio = std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta));
-  const auto d = measure_decay(t, y, c.bodies[0].centre[1]);
-  ASSERT_GE(d.peaks.size(), 2u);
-  const double measured_ratio = d.peaks[1] / std::abs(c.bodies[0].heave0);
-  std::printf("heave decay r/dx = %.3g: period %.4f s (theory %.4f, %+.1f %%), first overshoot / offset %.3f (theory %.3f, %+.1f %%), %.0f s\n",
-              r / c.dx(), d.period, period, 100 * (d.period / period - 1), measured_ratio, ratio,
-              100 * (measured_ratio / ratio - 1), s.wall_seconds);
+  const auto d = measure_decay(t, y, c.bodies[0].centre[1], t_max);
+  std::vector<double> tt;
+  for (double x = 0.0; x <= t_max + 1e-9; x += 0.0025) tt.push_back(x);
+  const auto transient = ursell_heave_decay(tt, r, c.gravity);
+  const auto th = measure_decay(tt, transient, 0.0, t_max);
+  ASSERT_GE(d.peaks.size(), 4u);
+  ASSERT_GE(th.peaks.size(), d.peaks.size());
+  std::printf("heave decay r/dx = %.3g, tank %.1f m, %.1f m of water: period %.4f s (single mode %.4f, %+.1f %%; transient %.4f, %+.1f %%), %d steps, %.0f s\n",
+              r / c.dx(), c.upper[0], c.level, d.period, period, 100 * (d.period / period - 1), th.period,
+              100 * (d.period / th.period - 1), s.steps, s.wall_seconds);
   EXPECT_NEAR(d.period / period, 1.0, 0.05);
-  EXPECT_NEAR(measured_ratio / ratio, 1.0, 0.20);
+  EXPECT_NEAR(d.period / th.period, 1.0, 0.05);
+  for (std::size_t k = 1; k < d.peaks.size(); ++k) {
+    const double measured = d.peaks[k] / (k == 1 ? x0 : d.peaks[k - 1]);
+    const double full = th.peaks[k] / th.peaks[k - 1];
+    std::printf("  peak %zu / %s: %.3f (single mode %.3f, %+.1f %%; transient %.3f, %+.1f %%), peak %.2f mm\n", k,
+                k == 1 ? "offset" : "the one before", measured, ratio, 100 * (measured / ratio - 1), full,
+                100 * (measured / full - 1), 1e3 * d.peaks[k]);
+    EXPECT_NEAR(measured / ratio, 1.0, 0.20) << "peak " << k;
+    if (k == 1) {
+      EXPECT_NEAR(measured / full, 1.0, 0.20);
+    }
+  }
 }
 
 // Roll decay of a floating box section (B = 0.3 m, d = 0.1 m, from 10 deg) with sway fixed, as the

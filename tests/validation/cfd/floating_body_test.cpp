@@ -87,35 +87,20 @@ TEST(CfdFloatingBody, StaysAtDraft) {
 }
 
 TEST(CfdFloatingBody, SettledStaysAtDraft) {
-  auto c = at_rest_case("roll-decay-box-2d.yaml", {.upper = {1.0, 0.75}, .cells = {32, 24}, .level = 0.5}, 1.2, 0.0025);
-  auto& b = c.bodies[0];
-  b.centre = {0.5, 0.5};
-  b.settle_time = 0.6;
-  b.settle_rate = 10.0;
-  c.sample_interval = 0.01;
+  const auto c = settled_box_case();
+  const auto& b = c.bodies[0];
   ASSERT_TRUE(c.validate().empty()) << c.validate();
   const auto s = run_case(c);
   ASSERT_EQ(s.motions.size(), 1u);
-  const auto t = s.motions[0].column("t"), y = s.motions[0].column("z"), roll = s.motions[0].column("roll");
   const double draft = 0.1, y0 = 0.45;
-  double worst = 0.0, worst_roll = 0.0, late = 0.0, release = std::nan("");
-  int n_late = 0;
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    worst_roll = std::max(worst_roll, std::abs(roll[k]));
-    if (t[k] < b.settle_time - 1e-9) continue;  // the settle
-    if (std::isnan(release)) release = y[k];
-    worst = std::max(worst, std::abs(y[k] - y0));
-    if (t[k] > c.end_time - 0.1) { late += y[k]; ++n_late; }
-  }
-  ASSERT_GT(n_late, 0);
-  late /= n_late;
+  const auto r = measure_settled(s.motions[0], b.settle_time, c.end_time, y0);
   std::printf("floating box settled %.2g s: at release %+.3f %% of d, after it max |dy| = %.3g mm (%.2f %% of d), drift %+.3f %% of d, "
               "max |roll| = %.2g deg, %d steps\n",
-              b.settle_time, 100 * (release - y0) / draft, 1e3 * worst, 100 * worst / draft, 100 * (late - release) / draft, worst_roll,
-              s.steps);
-  EXPECT_LT(worst, 0.01 * draft);
-  EXPECT_LT(std::abs(late - release), 0.005 * draft);
-  EXPECT_LT(worst_roll, 0.1);
+              b.settle_time, 100 * (r.release - y0) / draft, 1e3 * r.worst, 100 * r.worst / draft, 100 * (r.late - r.release) / draft,
+              r.worst_roll, s.steps);
+  EXPECT_LT(r.worst, 0.01 * draft);
+  EXPECT_LT(std::abs(r.late - r.release), 0.005 * draft);
+  EXPECT_LT(r.worst_roll, 0.1);
 }
 
 TEST(CfdFloatingBody, HeaveDecayCylinder) {

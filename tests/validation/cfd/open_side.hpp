@@ -91,8 +91,9 @@ inline void check_still_water_open_side(CaseOptions c, bool x_lower, bool x_uppe
   const double worst_out = std::abs(out.back());
   EXPECT_LT(worst_out, 1e-9);
   EXPECT_LT(s.mass_drift, 0.005);
-  std::printf("still water, open side(s) %s%s: max |u| = %.3g m/s, max |eta - level| = %.3g m, outflow %.3g m^2, drift %.3g %%, "
-              "%d steps, %.3g s\n", x_lower ? "x- " : "", x_upper ? "x+" : "", worst, worst_eta, worst_out, 100 * s.mass_drift,
+  std::printf("still water, open side(s) %s%s: max |u| = %.3g m/s, max |eta - level| = %.3g m, outflow %.3g %s, drift %.3g %%, "
+              "%d steps, %.3g s\n", x_lower ? "x- " : "", x_upper ? "x+" : "", worst, worst_eta, worst_out,
+              c.three_d() ? "m^3" : "m^2 (per metre)", 100 * s.mass_drift,
               s.steps, s.wall_seconds);
 }
 
