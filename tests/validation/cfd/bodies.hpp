@@ -77,33 +77,37 @@ inline void run_at_rest(const CaseOptions& c, double z0, std::initializer_list<c
     for (const double a : m.column(angle)) out->worst_angle = std::max(out->worst_angle, std::abs(a));
 }
 
-/// A settled body's record (bodies[].settle): its CG height at the release (the first sample at or
-/// after settle_time), the largest |z - z0| after it, the mean of the last 0.1 s before end_time,
-/// and the largest |roll| over the whole run.
-struct Settled {
-  double release = std::nan("");  ///< m, CG height at the release
-  double worst = 0.0;             ///< m, max |z - z0| from the release on
-  double late = 0.0;              ///< m, mean CG height over the last 0.1 s
-  double worst_roll = 0.0;        ///< deg
-};
-
-inline Settled measure_settled(const io::TimeSeries& m, double settle_time, double end_time, double z0) {
-  Settled r;
-  const auto t = m.column("t"), z = m.column("z"), roll = m.column("roll");
+/// Runs settled_box_case-like c (one body with a settle, CG at z0 = 0.45 m at rest, draft 0.1 m) and
+/// checks the record from the release (the first sample at or after the settle time) on: the CG
+/// within 1 % of d of z0 (the criterion), the mean of the last 0.1 s within 0.5 % of d of the
+/// height at the release, and |roll| < 0.1 deg over the whole run.
+inline void check_settled(const CaseOptions& c, const char* what) {
+  ASSERT_TRUE(c.validate().empty()) << c.validate();
+  const auto s = run_case(c);
+  ASSERT_EQ(s.motions.size(), 1u);
+  const double draft = 0.1, z0 = 0.45, settle = c.bodies[0].settle_time;
+  const auto t = s.motions[0].column("t"), z = s.motions[0].column("z"), roll = s.motions[0].column("roll");
+  double release = std::nan(""), worst = 0.0, late = 0.0, worst_roll = 0.0;
   int n_late = 0;
   for (std::size_t k = 0; k < t.size(); ++k) {
-    r.worst_roll = std::max(r.worst_roll, std::abs(roll[k]));
-    if (t[k] < settle_time - 1e-9) continue;  // the settle
-    if (std::isnan(r.release)) r.release = z[k];
-    r.worst = std::max(r.worst, std::abs(z[k] - z0));
-    if (t[k] > end_time - 0.1) {
-      r.late += z[k];
+    worst_roll = std::max(worst_roll, std::abs(roll[k]));
+    if (t[k] < settle - 1e-9) continue;  // the settle
+    if (std::isnan(release)) release = z[k];
+    worst = std::max(worst, std::abs(z[k] - z0));
+    if (t[k] > c.end_time - 0.1) {
+      late += z[k];
       ++n_late;
     }
   }
-  EXPECT_GT(n_late, 0);
-  if (n_late > 0) r.late /= n_late;
-  return r;
+  ASSERT_GT(n_late, 0);
+  late /= n_late;
+  std::printf("%s settled %.2g s: at release %+.3f %% of d, after it max |dz| = %.3g mm (%.2f %% of d), drift %+.3f %% of d, "
+              "max |roll| = %.2g deg, %d steps, %.3g s\n",
+              what, settle, 100 * (release - z0) / draft, 1e3 * worst, 100 * worst / draft, 100 * (late - release) / draft, worst_roll,
+              s.steps, s.wall_seconds);
+  EXPECT_LT(worst, 0.01 * draft);
+  EXPECT_LT(std::abs(late - release), 0.005 * draft);
+  EXPECT_LT(worst_roll, 0.1);
 }
 
 struct Decay {

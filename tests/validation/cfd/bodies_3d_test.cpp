@@ -62,20 +62,7 @@ TEST(CfdBodies3D, FloatingBoxStaysAtDraft) {
 TEST(CfdBodies3D, SettledPrismStaysAtDraft) {
   auto c = section_as_3d(settled_box_case(0.6, 0.9));
   c.max_dt = 0.004;  // 225 steps for the CI's 2 s of CPU (0.0025 s: 360 steps, 0.79 % of d, 2.6 s)
-  const auto& b = c.bodies[0];
-  ASSERT_TRUE(c.validate().empty()) << c.validate();
-  const auto s = run_case(c);
-  ASSERT_EQ(s.dimensions, 3);
-  ASSERT_EQ(s.motions.size(), 1u);
-  const double draft = 0.1, z0 = 0.45;
-  const auto r = measure_settled(s.motions[0], b.settle_time, c.end_time, z0);
-  std::printf("3D box prism settled %.2g s: at release %+.3f %% of d, after it max |dz| = %.3g mm (%.2f %% of d), drift %+.3f %% of d, "
-              "max |roll| = %.2g deg, %d steps, %.3g s\n",
-              b.settle_time, 100 * (r.release - z0) / draft, 1e3 * r.worst, 100 * r.worst / draft, 100 * (r.late - r.release) / draft,
-              r.worst_roll, s.steps, s.wall_seconds);
-  EXPECT_LT(r.worst, 0.01 * draft);
-  EXPECT_LT(std::abs(r.late - r.release), 0.005 * draft);
-  EXPECT_LT(r.worst_roll, 0.1);
+  check_settled(c, "3D box prism");
 }
 
 TEST(CfdBodies3D, SectionAs3DReproduces2D) {

@@ -86,22 +86,7 @@ TEST(CfdFloatingBody, StaysAtDraft) {
   EXPECT_LT(worst_roll, 0.1);
 }
 
-TEST(CfdFloatingBody, SettledStaysAtDraft) {
-  const auto c = settled_box_case();
-  const auto& b = c.bodies[0];
-  ASSERT_TRUE(c.validate().empty()) << c.validate();
-  const auto s = run_case(c);
-  ASSERT_EQ(s.motions.size(), 1u);
-  const double draft = 0.1, y0 = 0.45;
-  const auto r = measure_settled(s.motions[0], b.settle_time, c.end_time, y0);
-  std::printf("floating box settled %.2g s: at release %+.3f %% of d, after it max |dy| = %.3g mm (%.2f %% of d), drift %+.3f %% of d, "
-              "max |roll| = %.2g deg, %d steps\n",
-              b.settle_time, 100 * (r.release - y0) / draft, 1e3 * r.worst, 100 * r.worst / draft, 100 * (r.late - r.release) / draft,
-              r.worst_roll, s.steps);
-  EXPECT_LT(r.worst, 0.01 * draft);
-  EXPECT_LT(std::abs(r.late - r.release), 0.005 * draft);
-  EXPECT_LT(r.worst_roll, 0.1);
-}
+TEST(CfdFloatingBody, SettledStaysAtDraft) { check_settled(settled_box_case(), "floating box"); }
 
 TEST(CfdFloatingBody, HeaveDecayCylinder) {
   const auto c = body_case("heave-decay-cylinder-2d.yaml", 100, 1.6);
