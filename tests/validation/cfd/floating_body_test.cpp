@@ -47,6 +47,8 @@
 //    of the theory, as case 3 (measured -4.6 %; 5 % at B/dx = 24 and 36 in the slow test: -1.3 %,
 //    -0.7 %), peaks decreasing.
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -87,6 +89,30 @@ TEST(CfdFloatingBody, StaysAtDraft) {
 }
 
 TEST(CfdFloatingBody, SettledStaysAtDraft) { check_settled(settled_box_case(), "floating box"); }
+
+// The linear transient of the heave decay (ursell_heave_decay, the slow test's second reference):
+// with A33 and B33 frozen at the natural frequency it must be the single-mode damped oscillation
+// (the integral's check: period and every half-period ratio to 1e-3), and with them free it keeps
+// the values docs/validation/cfd.md quotes (Maskell & Ursell 1970: the first overshoot 0.641).
+TEST(CfdFloatingBody, UrsellTransientReducesToSingleMode) {
+  UrsellHeave coef;
+  const double ka = ursell_natural_ka(&coef), r = 0.1, g = 9.81;
+  const double zeta = coef.damping / (2.0 * (1.0 + coef.added_mass));
+  const double period = 2 * M_PI / std::sqrt(ka * g / r) / std::sqrt(1 - zeta * zeta);
+  const double ratio = std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta));
+  std::vector<double> t;
+  for (double x = 0.0; x <= 1.5 + 1e-9; x += 0.0025) t.push_back(x);
+  const auto single = measure_decay(t, ursell_heave_decay(t, r, g, ka), 0.0);
+  const auto full = measure_decay(t, ursell_heave_decay(t, r, g), 0.0);
+  ASSERT_GE(single.peaks.size(), 4u);
+  ASSERT_GE(full.peaks.size(), 4u);
+  EXPECT_NEAR(single.period / period, 1.0, 1e-3);
+  for (std::size_t k = 1; k < single.peaks.size(); ++k) EXPECT_NEAR(single.peaks[k] / single.peaks[k - 1], ratio, 1e-3) << k;
+  std::printf("linear transient: period %.4f s (single mode %.4f), ratios %.3f %.3f %.3f\n", full.period, single.period,
+              full.peaks[1] / full.peaks[0], full.peaks[2] / full.peaks[1], full.peaks[3] / full.peaks[2]);
+  EXPECT_NEAR(full.peaks[1] / full.peaks[0], 0.641, 0.001);
+  EXPECT_NEAR(full.peaks[2] / full.peaks[1], 0.475, 0.001);
+}
 
 TEST(CfdFloatingBody, HeaveDecayCylinder) {
   const auto c = body_case("heave-decay-cylinder-2d.yaml", 100, 1.6);

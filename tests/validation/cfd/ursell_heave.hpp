@@ -138,8 +138,8 @@ inline double ursell_natural_ka(UrsellHeave* coefficients = nullptr) {
 
 /// Linear free heave decay of the half-immersed cylinder released at rest from an offset: x(t) / x0
 /// at the times t (seconds; radius a, gravity g), the transient of Maskell & Ursell (1970, J. Fluid
-/// Mech. 44, 303) from Ursell's frequency-domain coefficients, which Ito's (1977) experiment was
-/// compared with. Releasing the body is a force step, so in w = omega sqrt(a / g), tau = t sqrt(g / a)
+/// Mech. 44, 303) from Ursell's frequency-domain coefficients, for the set-up of Ito's (1977)
+/// experiment. Releasing the body is a force step, so in w = omega sqrt(a / g), tau = t sqrt(g / a)
 /// (per unit mass rho pi a^2 / 2; restoring 2 rho g a / m = 4 / pi):
 ///   x / x0 = 1 - s(tau),  s(tau) = (4 / pi) (2 / pi) int_0^inf Re H(w) sin(w tau) / w dw,
 ///   H(w) = 1 / (4 / pi - w^2 (1 + C_a(w^2)) + i w^2 Bbar(w^2)),
@@ -148,18 +148,19 @@ inline double ursell_natural_ka(UrsellHeave* coefficients = nullptr) {
 /// low-frequency part (C_a grows like -log K a, Bbar tends to 8 / pi) adds a slowly decaying
 /// offset, so successive half-period ratios alternate. Midpoint rule, dw = 0.002 up to K a = 6, and
 /// above it C_a held at its K a = 6 value and Bbar = 0 (Bbar(6) = 0.006); halving dw or raising the
-/// cut to K a = 10 changes the crossings and peak ratios by less than 1e-4. With C_a and B33 held
-/// at their natural-frequency values it gives the single-mode decay (0.7199 s, 0.594) to 4 digits.
-inline std::vector<double> ursell_heave_decay(const std::vector<double>& t, double a, double g) {
+/// cut to K a = 10 changes the crossings and peaks by 1e-4 or less. frozen_ka > 0 holds C_a and B33
+/// at their values at that K a (the single-mode decay; the check of this integral).
+inline std::vector<double> ursell_heave_decay(const std::vector<double>& t, double a, double g, double frozen_ka = 0.0) {
   const double pi = 3.14159265358979323846, dw = 0.002, ka_cut = 6.0, w_cut = std::sqrt(ka_cut);
   std::vector<double> w, weight;  // weight = Re H(w) dw / w
   for (double x = dw / 2; x < w_cut; x += dw) {
-    const auto c = ursell_heave(x * x);
+    auto c = ursell_heave(frozen_ka > 0.0 ? frozen_ka : x * x);
+    if (frozen_ka > 0.0) c.damping *= std::sqrt(frozen_ka) / x;  // B33 itself constant
     const std::complex<double> H = 1.0 / std::complex<double>(4 / pi - x * x * (1 + c.added_mass), x * x * c.damping);
     w.push_back(x);
     weight.push_back(H.real() * dw / x);
   }
-  const double ca_cut = ursell_heave(ka_cut).added_mass;
+  const double ca_cut = ursell_heave(frozen_ka > 0.0 ? frozen_ka : ka_cut).added_mass;
   for (double x = w_cut + dw / 2, step = dw; x < 400.0; x += step, step = dw * (1 + (x - w_cut))) {
     w.push_back(x);  // tail: H real, ~ -1 / (w^2 (1 + C_a)), integrand ~ w^-3
     weight.push_back(step / (x * (4 / pi - x * x * (1 + ca_cut))));
