@@ -46,6 +46,19 @@ inline CaseOptions at_rest_case(const std::string& example, const Tank& t, doubl
   return c;
 }
 
+/// The roll-decay box upright with a settle of 0.6 s at rate 10 (CfdFloatingBody.SettledStaysAtDraft,
+/// and as a 3D prism CfdBodies3D.SettledPrismStaysAtDraft): a 1.0 m x 0.75 m tank, 0.5 m of water,
+/// 32 x 24 (3.2 cells across the draft), max_dt 0.0025 s, 1.2 s. The CG floats at 0.45 m.
+inline CaseOptions settled_box_case(double settle = 0.6, double end = 1.2) {
+  auto c = at_rest_case("roll-decay-box-2d.yaml", {.upper = {1.0, 0.75}, .cells = {32, 24}, .level = 0.5}, end, 0.0025);
+  auto& b = c.bodies[0];
+  b.centre = {0.5, 0.5};
+  b.settle_time = settle;
+  b.settle_rate = 10.0;
+  c.sample_interval = 0.01;
+  return c;
+}
+
 struct AtRest {
   RunSummary run;
   double worst_heave = 0.0;  ///< m, max |z - z0| of the body's CG
@@ -62,6 +75,39 @@ inline void run_at_rest(const CaseOptions& c, double z0, std::initializer_list<c
   for (const double z : m.column("z")) out->worst_heave = std::max(out->worst_heave, std::abs(z - z0));
   for (const char* angle : angles)
     for (const double a : m.column(angle)) out->worst_angle = std::max(out->worst_angle, std::abs(a));
+}
+
+/// Runs settled_box_case-like c (one body with a settle, CG at z0 = 0.45 m at rest, draft 0.1 m) and
+/// checks the record from the release (the first sample at or after the settle time) on: the CG
+/// within 1 % of d of z0 (the criterion), the mean of the last 0.1 s within 0.5 % of d of the
+/// height at the release, and |roll| < 0.1 deg over the whole run.
+inline void check_settled(const CaseOptions& c, const char* what) {
+  ASSERT_TRUE(c.validate().empty()) << c.validate();
+  const auto s = run_case(c);
+  ASSERT_EQ(s.motions.size(), 1u);
+  const double draft = 0.1, z0 = 0.45, settle = c.bodies[0].settle_time;
+  const auto t = s.motions[0].column("t"), z = s.motions[0].column("z"), roll = s.motions[0].column("roll");
+  double release = std::nan(""), worst = 0.0, late = 0.0, worst_roll = 0.0;
+  int n_late = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    worst_roll = std::max(worst_roll, std::abs(roll[k]));
+    if (t[k] < settle - 1e-9) continue;  // the settle
+    if (std::isnan(release)) release = z[k];
+    worst = std::max(worst, std::abs(z[k] - z0));
+    if (t[k] > c.end_time - 0.1) {
+      late += z[k];
+      ++n_late;
+    }
+  }
+  ASSERT_GT(n_late, 0);
+  late /= n_late;
+  std::printf("%s settled %.2g s: at release %+.3f %% of d, after it max |dz| = %.3g mm (%.2f %% of d), drift %+.3f %% of d, "
+              "max |roll| = %.2g deg, %d steps, %.3g s\n",
+              what, settle, 100 * (release - z0) / draft, 1e3 * worst, 100 * worst / draft, 100 * (late - release) / draft, worst_roll,
+              s.steps, s.wall_seconds);
+  EXPECT_LT(worst, 0.01 * draft);
+  EXPECT_LT(std::abs(late - release), 0.005 * draft);
+  EXPECT_LT(worst_roll, 0.1);
 }
 
 struct Decay {
