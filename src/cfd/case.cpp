@@ -34,7 +34,7 @@ std::shared_ptr<Schema> build_case_schema() {
   axis_stretch->add("focus", ValueType::number).required().unit("m").doc("where the cells are smallest (within the axis, ends included)");
   axis_stretch->add("ratio", ValueType::number).required().at_least(1.0).at_most(20.0)
       .doc("largest / smallest spacing over the axis (1: uniform)");
-  auto stretch = std::make_shared<Schema>("stretch", "Per-axis grid stretching (2D and 3D cases without bodies). Default: uniform.");
+  auto stretch = std::make_shared<Schema>("stretch", "Per-axis grid stretching (2D and 3D; with bodies 2D only). Default: uniform.");
   for (const char* a : {"x", "y", "z"}) {
     stretch->add(a, ValueType::mapping).of(axis_stretch).doc(std::string("stretching of the ") + a + " axis" +
                                                              (a[0] == 'z' ? " (3D only)" : ""));
@@ -181,7 +181,9 @@ std::string CaseOptions::validate() const {
     const char* axis_name = a == 0 ? "x" : a == 1 ? "y" : "z";
     if (a == 2 && !three_d())
       return fmt::format("{}: domain.stretch.z: the z axis needs a 3D domain (three values in domain.cells, the last > 1)", where);
-    if (!bodies.empty()) return fmt::format("{}: domain.stretch.{}: bodies on a stretched grid are not supported yet", where, axis_name);
+    if (!bodies.empty() && three_d())
+      return fmt::format("{}: domain.stretch.{}: bodies on a stretched grid are 2D only (a 3D case with bodies needs a uniform grid)",
+                         where, axis_name);
     if (open_side(0) || open_side(1))
       return fmt::format("{}: domain.stretch.{}: a side pressure-outlet on a stretched grid is not supported yet "
                          "(use a uniform grid, or an outlet with a current)", where, axis_name);

@@ -58,7 +58,7 @@ cfd_bad_case(cfd_pressure_probes_outside "output.pressure_probes\\[0\\]: y = -0.
 cfd_bad_case(cfd_pressure_probes_not_a_list "output.pressure_probes\\[0\\]: expected a list of numbers" pressure-probes-not-a-list.yaml)
 # domain.stretch: bad values exit 2 naming the key (the schema's, or the case check's)
 foreach(bad "focus-outside:domain.stretch.y.focus" "ratio-below-one:domain.stretch.y.ratio" "too-abrupt:domain.stretch.y.ratio"
-            "z-axis:domain.stretch.z" "missing-ratio:domain.stretch.x.ratio" "body:bodies on a stretched grid"
+            "z-axis:domain.stretch.z" "missing-ratio:domain.stretch.x.ratio" "body-3d:bodies on a stretched grid are 2D only"
             "side-outlet:side pressure-outlet on a stretched grid")
   string(REPLACE ":" ";" parts "${bad}")
   list(GET parts 0 name)

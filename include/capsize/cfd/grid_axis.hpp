@@ -51,6 +51,8 @@ class GridAxis {
   /// dx/dxi at centre i and at face i (WENO5 runs in xi and divides by it).
   double metric_centre(int i) const { return metric_c_[static_cast<std::size_t>(i + kGhost)]; }
   double metric_face(int i) const { return metric_f_[static_cast<std::size_t>(i + kGhost)]; }
+  /// The local spacing dx/dxi at the physical coordinate x (uniform: h).
+  double spacing(double x) const { return stretched_ ? metric(inverse(x)) : h_; }
   double min_width() const { return min_width_; }
   double max_width() const { return max_width_; }
   /// Largest ratio of neighbouring cell widths (>= 1): how abruptly the grid grows.

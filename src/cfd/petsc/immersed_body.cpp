@@ -21,8 +21,9 @@ Eigen::Vector3d point(double x, double y) { return {0.0, x, y}; }  // case plane
 
 }  // namespace
 
-ImmersedBodies::ImmersedBodies(const CaseOptions& c, const BodyGrid& grid, std::function<double(double)> rho)
-    : g_(grid), rho_(std::move(rho)), gravity_(c.gravity), eps_(std::max(grid.dx, grid.dy)), rho_rigid_(kRigid * c.water.density) {
+ImmersedBodies::ImmersedBodies(const CaseOptions& c, const BodyGrid& grid, FluidDensity rho)
+    : g_(grid), rho_(std::move(rho)), gravity_(c.gravity), eps_(std::max(grid.x.max_width(), grid.y.max_width())),
+      h_ref_(eps_), rho_rigid_(kRigid * c.water.density) {
   for (const auto& b : c.bodies) {
     motions_.emplace_back(b, c.gravity);
     density_.push_back(b.mass / b.area());
@@ -49,16 +50,25 @@ double ImmersedBodies::face_density(double x, double y, double rho_fluid) const 
 // level set's, so the region's edge is as smooth as the free surface).
 double ImmersedBodies::chi(const BodyOptions& b, const Pose& pose, double x, double y) const {
   const double d = -signed_distance(b, pose, point(x, y));
-  if (d < -eps_) return 0.0;
-  if (d > eps_) return 1.0;
-  return 0.5 * (1.0 + d / eps_ + std::sin(kPi * d / eps_) / kPi);
+  const double eps = half_width(x, y);
+  if (d < -eps) return 0.0;
+  if (d > eps) return 1.0;
+  return 0.5 * (1.0 + d / eps + std::sin(kPi * d / eps) / kPi);
+}
+
+// A stretched grid: the half-width follows the local spacing, the larger of the two axes' metrics
+// dx/dxi there (one cell, as on the uniform grid, where the cells are small at the body), so the
+// edge is as sharp as the local cells allow; it changes by under 20 % per cell (the growth limit,
+// case.cpp). Uniform: both metrics are h_ref_, the half-width eps_ exactly (bit-identical runs).
+double ImmersedBodies::half_width(double x, double y) const {
+  if (!g_.x.stretched() && !g_.y.stretched()) return eps_;
+  return eps_ * (std::max(g_.x.spacing(x), g_.y.spacing(y)) / h_ref_);
 }
 
 void ImmersedBodies::begin_step(Vec u, Vec v, Vec phi_half_local, double dt) {
   if (empty()) return;
   PetscScalar** f = nullptr;
   CAPSIZE_PETSC(DMDAVecGetArray(g_.da, phi_half_local, &f));
-  const double dv = g_.dx * g_.dy;
   for (std::size_t k = 0; k < motions_.size(); ++k) {
     auto& r = regions_[k];
     const auto& b = motions_[k].options();
@@ -68,16 +78,15 @@ void ImmersedBodies::begin_step(Vec u, Vec v, Vec phi_half_local, double dt) {
     const double reach = b.bounding_radius() + 2.0 * eps_;
     for (PetscInt j = g_.ys; j < g_.ys + g_.ym; ++j) {
       for (PetscInt i = g_.xs; i < g_.xs + g_.xm; ++i) {
-        const double xu = g_.x0 + static_cast<double>(i) * g_.dx, yu = g_.y0 + (static_cast<double>(j) + 0.5) * g_.dy;
-        const double xv = g_.x0 + (static_cast<double>(i) + 0.5) * g_.dx, yv = g_.y0 + static_cast<double>(j) * g_.dy;
+        const double x_u = xu(i), y_u = yu(j), x_v = xv(i), y_v = yv(j);
         const double oy = r.pose.origin.y(), oz = r.pose.origin.z();
-        if (i > 0 && std::hypot(xu - oy, yu - oz) < reach) {
-          const double c = chi(b, r.pose, xu, yu);
-          if (c > 0.0) r.u.push_back({i, j, c * face_density(xu, yu, rho_(0.5 * (f[j][i - 1] + f[j][i]))) * dv, c, xu - oy, yu - oz});
+        if (i > 0 && std::hypot(x_u - oy, y_u - oz) < reach) {
+          const double c = chi(b, r.pose, x_u, y_u), dv = dv_u(i, j);
+          if (c > 0.0) r.u.push_back({i, j, c * face_density(x_u, y_u, rho_(false, i, j, 0.5 * (f[j][i - 1] + f[j][i]))) * dv, c, dv, x_u - oy, y_u - oz});
         }
-        if (j > 0 && std::hypot(xv - oy, yv - oz) < reach) {
-          const double c = chi(b, r.pose, xv, yv);
-          if (c > 0.0) r.v.push_back({i, j, c * face_density(xv, yv, rho_(0.5 * (f[j - 1][i] + f[j][i]))) * dv, c, xv - oy, yv - oz});
+        if (j > 0 && std::hypot(x_v - oy, y_v - oz) < reach) {
+          const double c = chi(b, r.pose, x_v, y_v), dv = dv_v(i, j);
+          if (c > 0.0) r.v.push_back({i, j, c * face_density(x_v, y_v, rho_(true, i, j, 0.5 * (f[j - 1][i] + f[j][i]))) * dv, c, dv, x_v - oy, y_v - oz});
         }
       }
     }
@@ -87,9 +96,9 @@ void ImmersedBodies::begin_step(Vec u, Vec v, Vec phi_half_local, double dt) {
     // its draft). Then the weights w = chi rho_face dV.
     double local[2] = {0.0, 0.0};
     for (const auto& face : r.v) {
-      const double c = chi(b, r.pose, g_.x0 + (static_cast<double>(face.i) + 0.5) * g_.dx, g_.y0 + static_cast<double>(face.j) * g_.dy);
-      local[0] += c * c * dv;
-      local[1] += c * (1.0 - c) * rho_(0.5 * (f[face.j - 1][face.i] + f[face.j][face.i])) * dv;
+      const double c = chi(b, r.pose, xv(face.i), yv(face.j));
+      local[0] += c * c * face.dv;
+      local[1] += c * (1.0 - c) * rho_(true, face.i, face.j, 0.5 * (f[face.j - 1][face.i] + f[face.j][face.i])) * face.dv;
     }
     double total[2];
     MPI_Allreduce(local, total, 2, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
@@ -97,11 +106,10 @@ void ImmersedBodies::begin_step(Vec u, Vec v, Vec phi_half_local, double dt) {
     for (auto* faces : {&r.u, &r.v}) {
       for (auto& face : *faces) {
         const bool is_u = faces == &r.u;
-        const double x = g_.x0 + (static_cast<double>(face.i) + (is_u ? 0.0 : 0.5)) * g_.dx;
-        const double y = g_.y0 + (static_cast<double>(face.j) + (is_u ? 0.5 : 0.0)) * g_.dy;
-        const double c = chi(b, r.pose, x, y);
-        const double fluid = is_u ? rho_(0.5 * (f[face.j][face.i - 1] + f[face.j][face.i])) : rho_(0.5 * (f[face.j - 1][face.i] + f[face.j][face.i]));
-        face.w = c * (c * density_[k] + (1.0 - c) * fluid) * dv;
+        const double c = is_u ? chi(b, r.pose, xu(face.i), yu(face.j)) : chi(b, r.pose, xv(face.i), yv(face.j));
+        const double fluid = is_u ? rho_(false, face.i, face.j, 0.5 * (f[face.j][face.i - 1] + f[face.j][face.i]))
+                                  : rho_(true, face.i, face.j, 0.5 * (f[face.j - 1][face.i] + f[face.j][face.i]));
+        face.w = c * (c * density_[k] + (1.0 - c) * fluid) * face.dv;
       }
     }
     r.load_rate.setZero();
@@ -153,18 +161,17 @@ void ImmersedBodies::after_projection(Vec p_local) {
   if (empty()) return;
   PetscScalar** p = nullptr;
   CAPSIZE_PETSC(DMDAVecGetArrayRead(g_.da, p_local, &p));
-  const double dv = g_.dx * g_.dy;
   for (std::size_t k = 0; k < motions_.size(); ++k) {
     if (!motions_[k].constrained()) continue;
     auto& r = regions_[k];
     double local[3] = {0.0, 0.0, 0.0};  // F_y, F_z, M_x
     for (const auto& face : r.u) {
-      const double f = -face.chi * (p[face.j][face.i] - p[face.j][face.i - 1]) / g_.dx * dv;
+      const double f = -face.chi * (p[face.j][face.i] - p[face.j][face.i - 1]) / g_.x.gap(static_cast<int>(face.i)) * face.dv;
       local[0] += f;
       local[2] -= face.rz * f;
     }
     for (const auto& face : r.v) {
-      const double f = -face.chi * (p[face.j][face.i] - p[face.j - 1][face.i]) / g_.dy * dv;
+      const double f = -face.chi * (p[face.j][face.i] - p[face.j - 1][face.i]) / g_.y.gap(static_cast<int>(face.j)) * face.dv;
       local[1] += f;
       local[2] += face.ry * f;
     }
@@ -225,15 +232,14 @@ void ImmersedBodies::impose(const BodyOptions& b, const Pose& pose, const dynami
   const double oy = pose.origin.y(), oz = pose.origin.z();
   for (PetscInt j = g_.ys; j < g_.ys + g_.ym; ++j) {
     for (PetscInt i = g_.xs; i < g_.xs + g_.xm; ++i) {
-      const double xu = g_.x0 + static_cast<double>(i) * g_.dx, yu = g_.y0 + (static_cast<double>(j) + 0.5) * g_.dy;
-      const double xv = g_.x0 + (static_cast<double>(i) + 0.5) * g_.dx, yv = g_.y0 + static_cast<double>(j) * g_.dy;
-      if (i > 0 && std::hypot(xu - oy, yu - oz) < reach) {
-        const double s = chi(b, pose, xu, yu);
-        if (s > 0.0) a[j][i] = (1.0 - s) * a[j][i] + s * BodyMotion::point_velocity(pose, velocity, point(xu, yu)).y();
+      const double x_u = xu(i), y_u = yu(j), x_v = xv(i), y_v = yv(j);
+      if (i > 0 && std::hypot(x_u - oy, y_u - oz) < reach) {
+        const double s = chi(b, pose, x_u, y_u);
+        if (s > 0.0) a[j][i] = (1.0 - s) * a[j][i] + s * BodyMotion::point_velocity(pose, velocity, point(x_u, y_u)).y();
       }
-      if (j > 0 && std::hypot(xv - oy, yv - oz) < reach) {
-        const double s = chi(b, pose, xv, yv);
-        if (s > 0.0) c[j][i] = (1.0 - s) * c[j][i] + s * BodyMotion::point_velocity(pose, velocity, point(xv, yv)).z();
+      if (j > 0 && std::hypot(x_v - oy, y_v - oz) < reach) {
+        const double s = chi(b, pose, x_v, y_v);
+        if (s > 0.0) c[j][i] = (1.0 - s) * c[j][i] + s * BodyMotion::point_velocity(pose, velocity, point(x_v, y_v)).z();
       }
     }
   }

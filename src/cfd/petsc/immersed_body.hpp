@@ -44,20 +44,26 @@
 
 #include "capsize/cfd/body.hpp"
 #include "capsize/cfd/case.hpp"
+#include "capsize/cfd/grid_axis.hpp"
 #include "capsize/io/timeseries.hpp"
 
 namespace capsize::cfd {
 
-/// The grid a body lives on (the owned part of this rank).
+/// The grid a body lives on (the owned part of this rank) and its axes (grid_axis.hpp: uniform or
+/// stretched). u face (i, j) at (x.face(i), y.centre(j)), control volume x.gap(i) y.width(j); v face
+/// (i, j) at (x.centre(i), y.face(j)), x.width(i) y.gap(j) (uniform: dx dy, as before).
 struct BodyGrid {
   DM da = nullptr;
   PetscInt nx = 0, ny = 0, xs = 0, ys = 0, xm = 0, ym = 0;
-  double x0 = 0, y0 = 0, dx = 0, dy = 0;
+  GridAxis x, y;
 };
 
 class ImmersedBodies {
  public:
-  ImmersedBodies(const CaseOptions& c, const BodyGrid& grid, std::function<double(double)> rho);
+  /// The fluid's density on u face (i, j) (v_face false) or v face (i, j) from the mean phi there,
+  /// smoothed as the solver smooths it (its interface half-width on that face).
+  using FluidDensity = std::function<double(bool v_face, PetscInt i, PetscInt j, double phi)>;
+  ImmersedBodies(const CaseOptions& c, const BodyGrid& grid, FluidDensity rho);
 
   bool empty() const { return motions_.empty(); }
   /// The density on a face at (x, y): chi rho_body + (1 - chi) rho_fluid inside a body's region
@@ -94,6 +100,7 @@ class ImmersedBodies {
     PetscInt i, j;
     double w;       ///< chi rho dV, kg
     double chi;     ///< solid fraction
+    double dv;      ///< control volume, m^2 (per metre)
     double ry, rz;  ///< from the body origin, m (case x, case y)
   };
   struct Region {
@@ -105,14 +112,24 @@ class ImmersedBodies {
     dynamics::Vector6d load_rate = dynamics::Vector6d::Zero();  ///< the load's rate of change of the sums' momentum
   };
   double chi(const BodyOptions& b, const Pose& pose, double x, double y) const;
+  /// The solid fraction's half-width at (x, y): eps_ scaled by the local spacing (uniform: eps_).
+  double half_width(double x, double y) const;
+  // Face positions and control volumes (BodyGrid).
+  double xu(PetscInt i) const { return g_.x.face(static_cast<int>(i)); }
+  double yu(PetscInt j) const { return g_.y.centre(static_cast<int>(j)); }
+  double xv(PetscInt i) const { return g_.x.centre(static_cast<int>(i)); }
+  double yv(PetscInt j) const { return g_.y.face(static_cast<int>(j)); }
+  double dv_u(PetscInt i, PetscInt j) const { return g_.x.gap(static_cast<int>(i)) * g_.y.width(static_cast<int>(j)); }
+  double dv_v(PetscInt i, PetscInt j) const { return g_.x.width(static_cast<int>(i)) * g_.y.gap(static_cast<int>(j)); }
   RegionSums sums(const Region& r, Vec u, Vec v) const;
   void add_load(const Region& r, double dt, Vec u, Vec v) const;
   void impose(const BodyOptions& b, const Pose& pose, const dynamics::Vector6d& velocity, Vec u, Vec v) const;
 
   BodyGrid g_;
-  std::function<double(double)> rho_;
+  FluidDensity rho_;
   double gravity_ = 9.81;
-  double eps_ = 0.0;  ///< half-width of the solid fraction, m
+  double eps_ = 0.0;  ///< half-width of the solid fraction where the cells are largest (uniform: everywhere), m
+  double h_ref_ = 0.0;  ///< the largest cell width, m: half_width = eps_ local spacing / h_ref_
   double rho_rigid_ = 0.0;  ///< a constrained body's density in the pressure solve, kg/m^3
   std::vector<BodyMotion> motions_;
   std::vector<double> density_;  ///< each body's uniform density: mass / area, kg/m^3

@@ -118,8 +118,10 @@ class Simulation {
     MPI_Comm_size(PETSC_COMM_WORLD, &size);
     ranks_ = size;
     // issue 9: rigid bodies (immersed_body.hpp)
-    bodies_ = std::make_unique<ImmersedBodies>(c, BodyGrid{da_, nx_, ny_, xs_, ys_, xm_, ym_, c.lower[0], c.lower[1], dx_, dy_},
-                                               [this](double phi) { return rho(phi); });
+    bodies_ = std::make_unique<ImmersedBodies>(c, BodyGrid{da_, nx_, ny_, xs_, ys_, xm_, ym_, gx_, gy_},
+                                               [this](bool v_face, PetscInt i, PetscInt j, double phi) {
+                                                 return rho(phi, v_face ? eps_v(i, j) : eps_u(i, j));
+                                               });
   }
 
   ~Simulation() {
