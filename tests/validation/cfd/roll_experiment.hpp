@@ -21,6 +21,8 @@
 // (analysis::analyze_roll_decay's half cycles, the code `capsize roll-decay analyze` runs).
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <span>
@@ -54,6 +56,26 @@ inline CaseOptions jung_case(double n, double half_width, double end) {
   c.end_time = end;
   c.sample_interval = 1e-3;
   return c;
+}
+
+/// The example case in its 4.5 m tank on nx x ny cells stretched about the box (grid_axis.hpp): x
+/// about its centre (ratio rx), y about focus_y (ratio ry); max_dt = 0.4 s/m times the smallest
+/// cell (as jung_case: the time step follows the smallest cells).
+inline CaseOptions jung_stretched_case(int nx, double rx, int ny, double ry, double focus_y, double end) {
+  auto c = jung_case(36, 2.25, end);
+  c.cells = {nx, ny};
+  c.stretch[0] = {c.bodies[0].centre[0], rx};
+  c.stretch[1] = {focus_y, ry};
+  c.max_dt = 0.4 * std::min(c.axis(0).min_width(), c.axis(1).min_width());
+  return c;
+}
+
+/// B / (the width of the cell at the box's bilge corner) along x and along y.
+inline std::array<double, 2> jung_bilge_resolution(const CaseOptions& c) {
+  const auto& b = c.bodies[0];
+  const double x = b.centre[0] + 0.5 * kJungBeam, y = b.centre[1] - kJungDraft;
+  const auto gx = c.axis(0), gy = c.axis(1);
+  return {kJungBeam / gx.width(static_cast<int>(std::floor(gx.inverse(x)))), kJungBeam / gy.width(static_cast<int>(std::floor(gy.inverse(y))))};
 }
 
 struct JungDecay {

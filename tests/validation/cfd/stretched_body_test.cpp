@@ -1,0 +1,91 @@
+// Floating bodies on stretched grids (domain.stretch with bodies, issue 9; docs/cfd.md "Stretched
+// grids"). The immersed body's faces, control volumes and solid-fraction half-width follow the
+// grid axes there (immersed_body.hpp); these are the uniform tests of floating_body_test.cpp on the
+// same cell counts with both axes stretched about the body (ratio 2: its cells 0.6 to 0.7 of the
+// uniform ones, the far cells 1.4 times).
+//
+// 1. At rest: the box of examples/cfd/roll-decay-box-2d.yaml without its heel, on 64 x 32 cells
+//    stretched 2:1 about its centre in x and about the still level in y, floats at its hydrostatic
+//    draft d = m / (rho B) = 0.1 m (Archimedes), CG at y = 0.45 m. Criterion: the bounds of the
+//    uniform test (CfdFloatingBody.StaysAtDraft, the same tank and cell count): the CG within
+//    1.5 % of d for 0.5 s, the mean over the last 0.1 s within 1 % of d of the start, the roll
+//    within 0.1 deg. The per-step body density makes the region's flow-solve mass the body's with
+//    the stretched control volumes, and the weight and the pressure act on the same faces.
+// 2. Heave decay of the half-immersed circular cylinder (Ito 1977; Maskell & Ursell 1970) of
+//    CfdFloatingBody.HeaveDecayCylinder on its 100 x 50 cells stretched 2:1 about the cylinder:
+//    linear theory's damped period (Ursell's 1949 A33 and B33, ursell_heave.hpp) and first
+//    overshoot exp(-pi zeta / sqrt(1 - zeta^2)). The uniform run (r/dx = 5) gives +7.9 % and
+//    -2.0 %. Criterion: the period within 10 % of theory and the overshoot within 10 % (half the
+//    uniform CI test's 20 %: the cells at the body are finer here, so it must do at least as well
+//    as the uniform run; an error in the stretched volumes shifts the added mass and the period).
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "bodies.hpp"
+#include "ursell_heave.hpp"
+
+namespace test_validation_cfd_stretched_body_test {
+
+namespace {
+
+using namespace capsize::cfd;
+using namespace capsize::cfd::testing;
+
+TEST(CfdStretchedBody, StaysAtDraft) {
+  auto c = body_case("roll-decay-box-2d.yaml", 64, 0.5);
+  c.bodies[0].roll0 = 0.0;
+  c.max_dt = 0.0025;
+  c.sample_interval = 0.01;
+  c.stretch[0] = {1.0, 2.0};
+  c.stretch[1] = {0.5, 2.0};
+  ASSERT_TRUE(c.validate().empty()) << c.validate();
+  const auto s = run_case(c);
+  ASSERT_EQ(s.motions.size(), 1u);
+  const auto t = s.motions[0].column("t"), y = s.motions[0].column("z"), roll = s.motions[0].column("roll");
+  const double draft = 0.1, y0 = 0.45;
+  double worst = 0.0, worst_roll = 0.0, late = 0.0;
+  int n_late = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    worst = std::max(worst, std::abs(y[k] - y0));
+    worst_roll = std::max(worst_roll, std::abs(roll[k]));
+    if (t[k] > 0.4) { late += y[k]; ++n_late; }
+  }
+  ASSERT_GT(n_late, 0);
+  late /= n_late;
+  std::printf("floating box at rest, stretched 64x32 (smallest cells %.3g x %.3g m): max |dy| = %.3g mm (%.2f %% of d), drift %.3g mm, "
+              "max |roll| = %.2g deg, %d steps\n",
+              c.axis(0).min_width(), c.axis(1).min_width(), 1e3 * worst, 100 * worst / draft, 1e3 * (late - y0), worst_roll, s.steps);
+  EXPECT_LT(worst, 0.015 * draft);
+  EXPECT_LT(std::abs(late - y0), 0.01 * draft);
+  EXPECT_LT(worst_roll, 0.1);
+}
+
+TEST(CfdStretchedBody, HeaveDecayCylinder) {
+  auto c = body_case("heave-decay-cylinder-2d.yaml", 100, 1.05);  // the crossings before 1 s
+  c.stretch[0] = {1.0, 2.0};
+  c.stretch[1] = {0.5, 2.0};
+  ASSERT_TRUE(c.validate().empty()) << c.validate();
+  const auto s = run_case(c);
+  const auto t = s.motions[0].column("t"), y = s.motions[0].column("z");
+  UrsellHeave coef;
+  const double ka = ursell_natural_ka(&coef);
+  const double r = c.bodies[0].radius, g = c.gravity;
+  const double zeta = coef.damping / (2.0 * (1.0 + coef.added_mass));
+  const double period = 2 * M_PI / std::sqrt(ka * g / r) / std::sqrt(1 - zeta * zeta);
+  const double ratio = std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta));
+  const auto d = measure_decay(t, y, c.bodies[0].centre[1], 1.0);  // before the walls' echo
+  ASSERT_GE(d.peaks.size(), 2u);
+  const double measured_ratio = d.peaks[1] / std::abs(c.bodies[0].heave0);
+  std::printf("heave decay, stretched 100x50 (r / smallest cell %.3g x %.3g): period %.4f s (theory %.4f, %+.1f %%), "
+              "first overshoot / offset %.3f (theory %.3f, %+.1f %%), %d steps\n",
+              r / c.axis(0).min_width(), r / c.axis(1).min_width(), d.period, period, 100 * (d.period / period - 1), measured_ratio, ratio,
+              100 * (measured_ratio / ratio - 1), s.steps);
+  EXPECT_NEAR(d.period / period, 1.0, 0.10);
+  EXPECT_NEAR(measured_ratio / ratio, 1.0, 0.10);
+}
+
+}  // namespace
+
+}  // namespace test_validation_cfd_stretched_body_test
