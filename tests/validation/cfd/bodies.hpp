@@ -15,6 +15,7 @@
 #include "capsize/cfd/case.hpp"
 #include "capsize/cfd/solver.hpp"
 #include "cfd_cases.hpp"
+#include "ursell_heave.hpp"
 
 namespace capsize::cfd::testing {
 
@@ -88,6 +89,54 @@ inline Decay measure_decay(std::span<const double> t, std::span<const double> y,
     if (any && c < cross.size()) d.peaks.push_back(best);
   }
   return d;
+}
+
+/// A floating box left at rest: how far its CG leaves y0 (max |z - y0|), the mean of z after t_late
+/// less y0 (the drift) and the largest |roll|.
+struct BoxAtRest {
+  RunSummary run;
+  double worst = 0.0, drift = 0.0, worst_roll = 0.0;
+};
+
+inline void run_box_at_rest(const CaseOptions& c, double y0, double t_late, BoxAtRest* out) {
+  out->run = run_case(c);
+  ASSERT_EQ(out->run.motions.size(), 1u);
+  const auto& m = out->run.motions[0];
+  const auto t = m.column("t"), y = m.column("z"), roll = m.column("roll");
+  double late = 0.0;
+  int n_late = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    out->worst = std::max(out->worst, std::abs(y[k] - y0));
+    out->worst_roll = std::max(out->worst_roll, std::abs(roll[k]));
+    if (t[k] > t_late) { late += y[k]; ++n_late; }
+  }
+  ASSERT_GT(n_late, 0);
+  out->drift = late / n_late - y0;
+}
+
+/// The heave decay of the half-immersed circular cylinder (heave-decay-cylinder-2d.yaml) against
+/// linear theory (Ursell 1949, ursell_heave.hpp): the damped period and the first overshoot over
+/// the release offset, exp(-pi zeta / sqrt(1 - zeta^2)), measured before t_max.
+struct CylinderHeaveDecay {
+  RunSummary run;
+  double period = std::nan(""), theory_period = std::nan("");
+  double overshoot = std::nan(""), theory_overshoot = std::nan("");
+};
+
+inline void run_cylinder_heave_decay(const CaseOptions& c, double t_max, CylinderHeaveDecay* out) {
+  out->run = run_case(c);
+  ASSERT_EQ(out->run.motions.size(), 1u);
+  const auto t = out->run.motions[0].column("t"), y = out->run.motions[0].column("z");
+  UrsellHeave coef;
+  const double ka = ursell_natural_ka(&coef);
+  const double r = c.bodies[0].radius;
+  const double zeta = coef.damping / (2.0 * (1.0 + coef.added_mass));
+  out->theory_period = 2 * M_PI / std::sqrt(ka * c.gravity / r) / std::sqrt(1 - zeta * zeta);
+  out->theory_overshoot = std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta));
+  const auto d = measure_decay(t, y, c.bodies[0].centre[1], t_max);
+  ASSERT_GE(d.peaks.size(), 2u);
+  out->period = d.period;
+  out->overshoot = d.peaks[1] / std::abs(c.bodies[0].heave0);
 }
 
 }  // namespace capsize::cfd::testing

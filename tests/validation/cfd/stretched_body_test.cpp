@@ -24,7 +24,6 @@
 #include <gtest/gtest.h>
 
 #include "bodies.hpp"
-#include "ursell_heave.hpp"
 
 namespace test_validation_cfd_stretched_body_test {
 
@@ -41,25 +40,15 @@ TEST(CfdStretchedBody, StaysAtDraft) {
   c.stretch[0] = {1.0, 2.0};
   c.stretch[1] = {0.5, 2.0};
   ASSERT_TRUE(c.validate().empty()) << c.validate();
-  const auto s = run_case(c);
-  ASSERT_EQ(s.motions.size(), 1u);
-  const auto t = s.motions[0].column("t"), y = s.motions[0].column("z"), roll = s.motions[0].column("roll");
   const double draft = 0.1, y0 = 0.45;
-  double worst = 0.0, worst_roll = 0.0, late = 0.0;
-  int n_late = 0;
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    worst = std::max(worst, std::abs(y[k] - y0));
-    worst_roll = std::max(worst_roll, std::abs(roll[k]));
-    if (t[k] > 0.4) { late += y[k]; ++n_late; }
-  }
-  ASSERT_GT(n_late, 0);
-  late /= n_late;
+  BoxAtRest r;
+  ASSERT_NO_FATAL_FAILURE(run_box_at_rest(c, y0, 0.4, &r));
   std::printf("floating box at rest, stretched 64x32 (smallest cells %.3g x %.3g m): max |dy| = %.3g mm (%.2f %% of d), drift %.3g mm, "
               "max |roll| = %.2g deg, %d steps\n",
-              c.axis(0).min_width(), c.axis(1).min_width(), 1e3 * worst, 100 * worst / draft, 1e3 * (late - y0), worst_roll, s.steps);
-  EXPECT_LT(worst, 0.015 * draft);
-  EXPECT_LT(std::abs(late - y0), 0.01 * draft);
-  EXPECT_LT(worst_roll, 0.1);
+              c.axis(0).min_width(), c.axis(1).min_width(), 1e3 * r.worst, 100 * r.worst / draft, 1e3 * r.drift, r.worst_roll, r.run.steps);
+  EXPECT_LT(r.worst, 0.015 * draft);
+  EXPECT_LT(std::abs(r.drift), 0.01 * draft);
+  EXPECT_LT(r.worst_roll, 0.1);
 }
 
 TEST(CfdStretchedBody, HeaveDecayCylinder) {
@@ -67,23 +56,15 @@ TEST(CfdStretchedBody, HeaveDecayCylinder) {
   c.stretch[0] = {1.0, 2.0};
   c.stretch[1] = {0.5, 2.0};
   ASSERT_TRUE(c.validate().empty()) << c.validate();
-  const auto s = run_case(c);
-  const auto t = s.motions[0].column("t"), y = s.motions[0].column("z");
-  UrsellHeave coef;
-  const double ka = ursell_natural_ka(&coef);
-  const double r = c.bodies[0].radius, g = c.gravity;
-  const double zeta = coef.damping / (2.0 * (1.0 + coef.added_mass));
-  const double period = 2 * M_PI / std::sqrt(ka * g / r) / std::sqrt(1 - zeta * zeta);
-  const double ratio = std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta));
-  const auto d = measure_decay(t, y, c.bodies[0].centre[1], 1.0);  // before the walls' echo
-  ASSERT_GE(d.peaks.size(), 2u);
-  const double measured_ratio = d.peaks[1] / std::abs(c.bodies[0].heave0);
+  CylinderHeaveDecay h;
+  ASSERT_NO_FATAL_FAILURE(run_cylinder_heave_decay(c, 1.0, &h));  // before the walls' echo
+  const double r = c.bodies[0].radius;
   std::printf("heave decay, stretched 100x50 (r / smallest cell %.3g x %.3g): period %.4f s (theory %.4f, %+.1f %%), "
               "first overshoot / offset %.3f (theory %.3f, %+.1f %%), %d steps\n",
-              r / c.axis(0).min_width(), r / c.axis(1).min_width(), d.period, period, 100 * (d.period / period - 1), measured_ratio, ratio,
-              100 * (measured_ratio / ratio - 1), s.steps);
-  EXPECT_NEAR(d.period / period, 1.0, 0.10);
-  EXPECT_NEAR(measured_ratio / ratio, 1.0, 0.10);
+              r / c.axis(0).min_width(), r / c.axis(1).min_width(), h.period, h.theory_period, 100 * (h.period / h.theory_period - 1),
+              h.overshoot, h.theory_overshoot, 100 * (h.overshoot / h.theory_overshoot - 1), h.run.steps);
+  EXPECT_NEAR(h.period / h.theory_period, 1.0, 0.10);
+  EXPECT_NEAR(h.overshoot / h.theory_overshoot, 1.0, 0.10);
 }
 
 }  // namespace
