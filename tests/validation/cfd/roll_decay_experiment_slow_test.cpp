@@ -53,6 +53,32 @@ TEST(CfdRollExperimentSlow, JungBoxRollDecay) {
   EXPECT_GT(fine.zeta, th.zeta_wave);
 }
 
+// The same on a grid stretched about the box (bodies on stretched grids, docs/cfd.md "Stretched
+// grids"): 680 x 84 cells (1.10 times the B/dx = 36 run's 540 x 96), x stretched 3.2:1 about the
+// box centre, y 8:1 about y = 0.47 m (between the waterline and the bilges, 0.5 and 0.45 m), so
+// that the cells at the bilge corners are B/74 x B/78, twice as fine as the B/dx = 36 run's;
+// max_dt follows the smallest cell (0.4 s/m times it, as jung_case). Measured: period 0.9487 s
+// (+2.0 %), zeta 0.0520 (B/dx = 36 uniform: 0.048), 828 s wall at load 5-7: the damping barely
+// moves with the bilge cells (docs/validation/cfd.md, "Roll decay against an experiment"; the
+// finer 800 x 100 grid, bilges B/100, stopped at t = 2.2 s with the pressure CG's hypre
+// preconditioner indefinite). Criterion: the period within the issue's 5 %, zeta above the wave
+// radiation's 0.0379 (as above) and within 10 % of the measured 0.0520 (a regression bound: the
+// run is deterministic, and 10 % is about the change from B/dx = 36 uniform to this grid, so a
+// change of the coupling that moves the damping as much as doubling the bilge resolution does is
+// caught).
+TEST(CfdRollExperimentSlow, JungBoxRollDecayStretched) {
+  const auto c = jung_stretched_case(680, 3.2, 84, 8.0, 0.47, 2.9);
+  ASSERT_TRUE(c.validate().empty()) << c.validate();
+  const auto bilge = jung_bilge_resolution(c);
+  std::printf("stretched 680 x 84 (x 3.2:1 about the box, y 8:1 about 0.47 m): bilge cells B/%.1f x B/%.1f, smallest %.4g x %.4g m, "
+              "largest %.4g x %.4g m, max_dt %.4g s\n",
+              bilge[0], bilge[1], c.axis(0).min_width(), c.axis(1).min_width(), c.axis(0).max_width(), c.axis(1).max_width(), c.max_dt);
+  const auto d = run_jung_decay(c, 2.8);
+  EXPECT_NEAR(d.period / kJungPeriod, 1.0, 0.05);
+  EXPECT_GT(d.zeta, 0.0379);
+  EXPECT_NEAR(d.zeta / 0.0520, 1.0, 0.10);
+}
+
 }  // namespace
 
 }  // namespace test_validation_cfd_roll_decay_experiment_slow_test
