@@ -88,6 +88,14 @@ if(CAPSIZE_WITH_CFD AND MPIEXEC_EXECUTABLE)
          stretched_text "${stretched_text}")
   string(REPLACE "y_upper: slip" "y_upper: pressure-outlet" stretched_text "${stretched_text}")
   cfd_mpi_test(cfd_mpi_two_ranks_stretched sloshing-stretched-mpi "${stretched_text}" cfd-mpi-stretched)
+  # a body on a stretched grid: the cylinder's heave decay on 80 x 40 cells stretched 2:1 about it
+  # in x and y, 0.6 s on 1 and 2 ranks (the body's faces, volumes and sums across the rank interface)
+  file(READ ${PROJECT_SOURCE_DIR}/examples/cfd/heave-decay-cylinder-2d.yaml body_stretched_text)
+  string(REPLACE "end: 3.0" "end: 0.6" body_stretched_text "${body_stretched_text}")
+  string(REPLACE "cells: [160, 80]" "cells: [80, 40]\n  stretch: {x: {focus: 1.0, ratio: 2}, y: {focus: 0.5, ratio: 2}}"
+         body_stretched_text "${body_stretched_text}")
+  string(REPLACE "sample_interval: 0.01}" "sample_interval: 0.01, vtk_interval: 0.3}" body_stretched_text "${body_stretched_text}")
+  cfd_mpi_test(cfd_mpi_two_ranks_stretched_body heave-stretched-mpi "${body_stretched_text}" cfd-mpi-stretched-body)
   # 3D: the stretched 3D example (y and z stretched) stretched also in x, under an open top,
   # 0.6 s on 1 and 2 ranks
   file(READ ${PROJECT_SOURCE_DIR}/examples/cfd/sloshing-stretched-3d.yaml stretched3d_text)

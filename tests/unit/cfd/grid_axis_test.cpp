@@ -87,9 +87,14 @@ TEST(CfdGridAxis, CaseRefusesBadStretching) {
   bad.stretch[0] = {0.5, 4.0};
   bad.cells[0] = 120;  // x cells 16x smaller at the focus than the largest y cells (2D limit 10)
   EXPECT_NE(bad.validate().find("aspect ratio"), std::string::npos) << bad.validate();
-  bad = c;
-  bad.bodies = capsize::cfd::load_case(std::string(CAPSIZE_SOURCE_DIR) + "/examples/cfd/roll-decay-box-2d.yaml").bodies;
-  EXPECT_NE(bad.validate().find("bodies on a stretched grid"), std::string::npos) << bad.validate();
+  // bodies: on a stretched 2D grid accepted (immersed_body.cpp), on a stretched 3D grid refused
+  auto body = capsize::cfd::load_case(std::string(CAPSIZE_SOURCE_DIR) + "/examples/cfd/roll-decay-box-2d.yaml");
+  body.stretch[0] = {1.0, 2.0};
+  body.stretch[1] = {0.5, 2.0};
+  EXPECT_TRUE(body.validate().empty()) << body.validate();
+  auto body3d = capsize::cfd::load_case(std::string(CAPSIZE_SOURCE_DIR) + "/examples/cfd/floating-box-3d.yaml");
+  body3d.stretch[1] = {body3d.level, 1.5};
+  EXPECT_NE(body3d.validate().find("bodies on a stretched grid are 2D only"), std::string::npos) << body3d.validate();
   bad = c;
   bad.stretch[2] = {0.5, 2.0};  // z in a 2D case
   EXPECT_NE(bad.validate().find("domain.stretch.z: the z axis needs a 3D domain"), std::string::npos) << bad.validate();
