@@ -28,13 +28,22 @@ TEST(CfdFloatingBodySlow, HeaveDecayCylinderFine) {
   c.cells = {256, 128};
   c.end_time = 0.8;
   c.probes.clear();
-  CylinderHeaveDecay h;
-  ASSERT_NO_FATAL_FAILURE(run_cylinder_heave_decay(c, 1e300, &h));
+  const auto s = run_case(c);
+  const auto t = s.motions[0].column("t"), y = s.motions[0].column("z");
+  UrsellHeave coef;
+  const double ka = ursell_natural_ka(&coef);
+  const double r = c.bodies[0].radius;
+  const double zeta = coef.damping / (2.0 * (1.0 + coef.added_mass));
+  const double period = 2 * M_PI / std::sqrt(ka * c.gravity / r) / std::sqrt(1 - zeta * zeta);
+  const double ratio = std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta));
+  const auto d = measure_decay(t, y, c.bodies[0].centre[1]);
+  ASSERT_GE(d.peaks.size(), 2u);
+  const double measured_ratio = d.peaks[1] / std::abs(c.bodies[0].heave0);
   std::printf("heave decay r/dx = %.3g: period %.4f s (theory %.4f, %+.1f %%), first overshoot / offset %.3f (theory %.3f, %+.1f %%), %.0f s\n",
-              c.bodies[0].radius / c.dx(), h.period, h.theory_period, 100 * (h.period / h.theory_period - 1), h.overshoot,
-              h.theory_overshoot, 100 * (h.overshoot / h.theory_overshoot - 1), h.run.wall_seconds);
-  EXPECT_NEAR(h.period / h.theory_period, 1.0, 0.05);
-  EXPECT_NEAR(h.overshoot / h.theory_overshoot, 1.0, 0.20);
+              r / c.dx(), d.period, period, 100 * (d.period / period - 1), measured_ratio, ratio,
+              100 * (measured_ratio / ratio - 1), s.wall_seconds);
+  EXPECT_NEAR(d.period / period, 1.0, 0.05);
+  EXPECT_NEAR(measured_ratio / ratio, 1.0, 0.20);
 }
 
 // Roll decay of a floating box section (B = 0.3 m, d = 0.1 m, from 10 deg) with sway fixed, as the
