@@ -96,6 +96,9 @@ struct BodyOptions {
   /// Sub-iterations of the body-fluid coupling in each Runge-Kutta stage (2D; 0: one pass, as
   /// before): the region's rigid velocity is imposed and the flow projected again.
   int coupling_iterations = 0;
+  /// A constrained body (no free DOF) only, 2D: a sharp-interface direct forcing (Fadlun et al.
+  /// 2000) instead of the smoothed near-rigid inclusion (immersed_body_sharp.cpp). Experimental.
+  bool sharp_boundary = false;
   /// Settling phase (`settle:`): while the state's time is below settle_time (s; 0: none) the free
   /// DOFs' velocities are relaxed towards zero, v <- exp(-settle_rate dt) v each step, so that the
   /// body comes to rest at the discrete equilibrium of the coupled solve before it is released.

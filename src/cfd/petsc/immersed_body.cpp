@@ -37,6 +37,10 @@ double ImmersedBodies::face_density(double x, double y, double rho_fluid) const 
     const auto& pose = regions_[k].pose;
     const auto& b = motions_[k].options();
     if (std::hypot(x - pose.origin.y(), y - pose.origin.z()) > b.bounding_radius() + 2.0 * eps_) continue;
+    if (sharp(k)) {
+      if (signed_distance(b, pose, point(x, y)) < 0.0) return rho_rigid_;
+      continue;
+    }
     const double c = chi(b, pose, x, y);
     if (c <= 0.0) continue;
     if (motions_[k].constrained()) return 1.0 / ((1.0 - c) / rho_fluid + c / rho_rigid_);  // near-rigid inclusion
@@ -104,6 +108,7 @@ void ImmersedBodies::begin_step(Vec u, Vec v, Vec phi_half_local, double dt) {
         face.w = c * (c * density_[k] + (1.0 - c) * fluid) * dv;
       }
     }
+    if (sharp(k)) sharp_faces(r, b);
     r.load_rate.setZero();
     r.before = sums(r, u, v);
     r.pressure_force.setZero();
@@ -130,7 +135,7 @@ void ImmersedBodies::before_projection(Vec u, Vec v, double dt, int stage) {
     }
     const auto& r = regions_[k];
     const auto next = m.predict(r.before, r.before, dt);  // the tables' velocity at t + dt (fixed DOFs: 0)
-    impose(m.options(), r.pose, stage == 0 ? next : (2.0 * next - m.velocity()).eval(), u, v);
+    impose_body(k, r.pose, stage == 0 ? next : (2.0 * next - m.velocity()).eval(), u, v);
   }
 }
 
@@ -278,7 +283,7 @@ void ImmersedBodies::corrector(Vec u, Vec v, double dt) {
     const auto& r = regions_[k];
     if (motions_[k].constrained()) motions_[k].correct(r.before, r.before, dt, r.pressure_force);
     else motions_[k].correct(r.before, sums(r, u, v), dt);
-    impose(motions_[k].options(), motions_[k].pose(), motions_[k].velocity(), u, v);
+    impose_body(k, motions_[k].pose(), motions_[k].velocity(), u, v);
   }
 }
 

@@ -108,6 +108,13 @@ class ImmersedBodies {
   RegionSums sums(const Region& r, Vec u, Vec v) const;
   void add_load(const Region& r, double dt, Vec u, Vec v) const;
   void impose(const BodyOptions& b, const Pose& pose, const dynamics::Vector6d& velocity, Vec u, Vec v) const;
+  // The sharp-interface direct forcing of a constrained body (BodyOptions::sharp_boundary,
+  // immersed_body_sharp.cpp).
+  bool sharp(std::size_t k) const;
+  void sharp_faces(Region& r, const BodyOptions& b) const;
+  void impose_sharp(const BodyOptions& b, const Pose& pose, const dynamics::Vector6d& velocity, Vec u, Vec v) const;
+  /// The imposition of body k's velocity: impose or, for a sharp body, impose_sharp.
+  void impose_body(std::size_t k, const Pose& pose, const dynamics::Vector6d& velocity, Vec u, Vec v) const;
 
   BodyGrid g_;
   std::function<double(double)> rho_;

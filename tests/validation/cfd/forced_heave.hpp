@@ -30,6 +30,7 @@ struct ForcedHeave {
   int cells_x = 60;          ///< r / dx = 0.1 cells_x / width
   double max_dt = 0.01;      ///< s
   double mass_scale = 1.0;   ///< body mass / the floating mass (a prescribed motion's force must not depend on it)
+  bool sharp = false;        ///< BodyOptions::sharp_boundary (the sharp-interface forcing)
   int cells_z = 0;           ///< > 0: run on the 3D solver, the cylinder a prism through both z walls of cells_z cells of dx
 };
 
@@ -88,6 +89,7 @@ inline ForcedHeaveResult run_forced_heave(const ForcedHeave& f) {
   b.centre = {0.5 * f.width, f.depth};
   b.free = {false, false, false, false, false, false};
   b.heave0 = 0.0;
+  b.sharp_boundary = f.sharp;
   b.mass *= f.mass_scale;
   double z_span = 1.0;  // 2D: per metre
   if (f.cells_z > 0) {  // the 2D section in a 3D tank, as in bodies_3d_test.cpp

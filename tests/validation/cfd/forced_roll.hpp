@@ -38,6 +38,7 @@ struct ForcedRoll {
   double half_width = 2.25;      ///< m, the tank is 2 half_width wide (the walls half_width - B/2 from the box)
   int ramp_periods = 1;          ///< periods of the ramp (not fitted)
   int fit_periods = 2;           ///< whole periods fitted after the ramp
+  bool sharp = false;            ///< BodyOptions::sharp_boundary (the sharp-interface forcing)
 };
 
 struct ForcedRollResult {
@@ -92,6 +93,7 @@ inline ForcedRollResult run_forced_roll(const ForcedRoll& f) {
   const double omega = 2.0 * M_PI / kJungPeriod, period = kJungPeriod;
   const double end = (f.ramp_periods + f.fit_periods) * period;
   auto c = forced_roll_case(f.n, f.half_width, end);
+  c.bodies[0].sharp_boundary = f.sharp;
   const double amp = f.amplitude_deg * M_PI / 180.0, ramp = f.ramp_periods * period;
   const double x0 = c.bodies[0].centre[0];
   c.probes = {x0 - 0.65, x0 + 0.65};  // the radiated waves, 0.5 m (kx = 2.3) from the sides: evanescent modes < 5 %
@@ -147,10 +149,10 @@ inline ForcedRollResult run_forced_roll(const ForcedRoll& f) {
   out.stiffness = -jung_hydrostatic_moment(1e-6, rho, g) / 1e-6;
   out.steps = s.steps;
   out.wall_seconds = s.wall_seconds;
-  std::printf("forced roll of the Jung box, B/dx = %.3g, A = %.3g deg, tank %.2f m, %d + %d periods: a44 = %.4f kg m (theory %.4f, "
+  std::printf("forced roll of the Jung box (%s), B/dx = %.3g, A = %.3g deg, tank %.2f m, %d + %d periods: a44 = %.4f kg m (theory %.4f, "
               "measured %.3f), b44 = %.4f N m s (theory %.4f, measured %.3f: %+.1f %%), far-field waves' b44 %.4f, mean %.3g N m, residual %.3f, "
               "C44 %.3f N m, %d steps, %.1f s\n",
-              f.n, f.amplitude_deg, 2 * f.half_width, f.ramp_periods, f.fit_periods, out.a44, out.theory_a44, kJungAddedInertia,
+              f.sharp ? "sharp forcing" : "smoothed inclusion", f.n, f.amplitude_deg, 2 * f.half_width, f.ramp_periods, f.fit_periods, out.a44, out.theory_a44, kJungAddedInertia,
               out.b44, out.theory_b44, kJungLinearDamping, 100 * (out.b44 / kJungLinearDamping - 1), out.wave_b44, out.mean, out.residual,
               out.stiffness, out.steps, out.wall_seconds);
   return out;

@@ -16,7 +16,11 @@
 // Jung box"), so it is printed.
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "forced_roll.hpp"
@@ -49,6 +53,40 @@ TEST(CfdForcedRollSlow, JungBoxAddedInertiaAndDamping) {
     }
     EXPECT_GT(r.a44 / r.theory_a44, 1.0) << deg << " deg";
     EXPECT_LT(r.a44 / r.theory_a44, 1.5) << deg << " deg";
+  }
+}
+
+// The sharp-interface direct forcing (BodyOptions::sharp_boundary, immersed_body_sharp.cpp)
+// against the smoothed inclusion: the hypothesis that the diffuse edge suppresses the bilge
+// separation (docs/validation/cfd.md, "Forced roll of the Jung box"). Environment
+// CAPSIZE_SHARP_GRIDS / CAPSIZE_SHARP_DEGS pick the runs (default B/dx 24, 10 deg); printed, the
+// only criteria a finite, positive b44 and a44 (an experiment, not a pass criterion yet).
+TEST(CfdForcedRollSlow, JungBoxSharpForcing) {
+  auto list = [](const char* name, std::vector<double> fallback) {
+    const char* e = std::getenv(name);
+    if (e == nullptr) return fallback;
+    std::vector<double> out;
+    std::istringstream in(e);
+    for (double x = 0; in >> x;) out.push_back(x);
+    return out;
+  };
+  for (const double n : list("CAPSIZE_SHARP_GRIDS", {24.0})) {
+    for (const double deg : list("CAPSIZE_SHARP_DEGS", {10.0})) {
+      ForcedRoll f;
+      f.n = n;
+      f.amplitude_deg = deg;
+      f.sharp = std::getenv("CAPSIZE_SHARP_OFF") == nullptr;
+      const auto r = run_forced_roll(f);
+      if (const char* dump = std::getenv("CAPSIZE_SHARP_DUMP")) {  // the fitted samples, t and M - M_h
+        if (FILE* out = std::fopen(fmt::format("{}-{}-{}.csv", dump, n, deg).c_str(), "w")) {
+          for (std::size_t k = 0; k < r.t.size(); ++k) std::fprintf(out, "%.6f,%.6f\n", r.t[k], r.dynamic[k]);
+          std::fclose(out);
+        }
+      }
+      EXPECT_GT(r.b44, 0.0);
+      EXPECT_GT(r.a44, 0.0);
+      EXPECT_TRUE(std::isfinite(r.b44 + r.a44));
+    }
   }
 }
 
