@@ -219,6 +219,9 @@ std::shared_ptr<Schema> body_schema() {
   s->add("initial", ValueType::mapping).of(initial).doc("initial offsets");
   s->add("added_mass", ValueType::mapping).of(added).doc("added-mass estimate of the coupling, per DOF");
   s->add("coupling", ValueType::mapping).of(coupling).doc("sub-iterations of the body-fluid coupling (2D)");
+  s->add("boundary", ValueType::string).one_of({"smoothed", "sharp"}).default_value("smoothed")
+      .doc("experimental, 2D, a body with no free DOF only: sharp, a sharp-interface direct forcing (Fadlun et al. 2000) "
+           "instead of the smoothed near-rigid inclusion");
   s->add("settle", ValueType::mapping).of(settle).doc("settling phase of the free DOFs before release (default: none)");
   s->mutually_exclusive({"inertia", "radius_of_gyration", "inertia_tensor", "radii_of_gyration"});
   return s;
@@ -375,6 +378,13 @@ std::vector<BodyOptions> bodies_from_node(const YAML::Node& bodies, const std::s
     if (const auto cp = n["coupling"]) {
       if (three_d) throw InputError(fmt::format("{}:{}: bodies[{}].coupling: not yet in 3D (the 2D solver only)", file, cp.Mark().line + 1, k));
       b.coupling_iterations = cp["sub_iterations"].as<int>(0);
+    }
+    if (const auto bd = n["boundary"]; bd && bd.as<std::string>() == "sharp") {
+      if (three_d) throw InputError(fmt::format("{}:{}: bodies[{}].boundary: sharp is 2D only", file, bd.Mark().line + 1, k));
+      if (std::any_of(b.free.begin(), b.free.end(), [](bool f) { return f; })) {
+        throw InputError(fmt::format("{}:{}: bodies[{}].boundary: sharp needs a body with no free DOF (fixed or prescribed)", file, bd.Mark().line + 1, k));
+      }
+      b.sharp_boundary = true;
     }
     for (const auto& other : out) {
       if (other.name == b.name) throw InputError(fmt::format("{}:{}: bodies[{}].name: '{}' is used twice", file, line, k, b.name));

@@ -136,6 +136,7 @@ cfd_bad_case(cfd_body_outside "bodies\\[0\\] 'box'.*outside the domain" body-out
 # issue 9: the coupling sub-iterations are 2D only and checked by the schema (exit 2)
 cfd_bad_case(cfd_body_coupling_3d "body-coupling-3d.yaml:7: bodies\\[0\\]\\.coupling: not yet in 3D" body-coupling-3d.yaml)
 cfd_bad_case(cfd_body_coupling_negative "bodies\\[0\\]\\.coupling\\.sub_iterations: value -1 is out of bounds" body-coupling-negative.yaml)
+cfd_bad_case(cfd_body_sharp_free "body-sharp-free.yaml:8: bodies\\[0\\]\\.boundary: sharp needs a body with no free DOF" body-sharp-free.yaml)
 # issue 9: the settle phase's bounds (time >= 0 s, rate > 0 1/s), checked by the schema (exit 2)
 cfd_bad_case(cfd_body_settle_negative "bodies\\[0\\]\\.settle\\.time: value -0.5 s is out of bounds: expected >= 0" body-settle-negative.yaml)
 cfd_bad_case(cfd_body_settle_zero_rate "bodies\\[0\\]\\.settle\\.rate: value 0 1/s is out of bounds: expected > 0" body-settle-zero-rate.yaml)
