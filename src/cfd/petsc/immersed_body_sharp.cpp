@@ -37,32 +37,31 @@ void ImmersedBodies::impose_body(std::size_t k, const Pose& pose, const dynamics
 void ImmersedBodies::sharp_faces(Region& r, const BodyOptions& b) const {
   r.u.clear();
   r.v.clear();
-  const double dv = g_.dx * g_.dy, reach = b.bounding_radius() + 2.0 * eps_;
+  const double reach = b.bounding_radius() + 2.0 * eps_;
   const double oy = r.pose.origin.y(), oz = r.pose.origin.z();
   for (PetscInt j = g_.ys; j < g_.ys + g_.ym; ++j) {
     for (PetscInt i = g_.xs; i < g_.xs + g_.xm; ++i) {
-      const double xu = g_.x0 + static_cast<double>(i) * g_.dx, yu = g_.y0 + (static_cast<double>(j) + 0.5) * g_.dy;
-      const double xv = g_.x0 + (static_cast<double>(i) + 0.5) * g_.dx, yv = g_.y0 + static_cast<double>(j) * g_.dy;
-      if (i > 0 && std::hypot(xu - oy, yu - oz) < reach && signed_distance(b, r.pose, sharp_point(xu, yu)) < 0.0) {
-        r.u.push_back({i, j, rho_rigid_ * dv, 1.0, xu - oy, yu - oz});
+      if (i > 0 && std::hypot(xu(i) - oy, yu(j) - oz) < reach && signed_distance(b, r.pose, sharp_point(xu(i), yu(j))) < 0.0) {
+        const double dv = dv_u(i, j);
+        r.u.push_back({i, j, rho_rigid_ * dv, 1.0, dv, xu(i) - oy, yu(j) - oz});
       }
-      if (j > 0 && std::hypot(xv - oy, yv - oz) < reach && signed_distance(b, r.pose, sharp_point(xv, yv)) < 0.0) {
-        r.v.push_back({i, j, rho_rigid_ * dv, 1.0, xv - oy, yv - oz});
+      if (j > 0 && std::hypot(xv(i) - oy, yv(j) - oz) < reach && signed_distance(b, r.pose, sharp_point(xv(i), yv(j))) < 0.0) {
+        const double dv = dv_v(i, j);
+        r.v.push_back({i, j, rho_rigid_ * dv, 1.0, dv, xv(i) - oy, yv(j) - oz});
       }
     }
   }
 }
 
 void ImmersedBodies::impose_sharp(const BodyOptions& b, const Pose& pose, const dynamics::Vector6d& velocity, Vec u, Vec v) const {
-  const double reach = b.bounding_radius() + 3.0 * std::max(g_.dx, g_.dy);
+  const double reach = b.bounding_radius() + 3.0 * h_ref_;
   const double oy = pose.origin.y(), oz = pose.origin.z();
   PetscScalar **a = nullptr, **c = nullptr;
   CAPSIZE_PETSC(DMDAVecGetArray(g_.da, u, &a));
   CAPSIZE_PETSC(DMDAVecGetArray(g_.da, v, &c));
   for (const int comp : {0, 1}) {  // 0: u faces (velocity y of the case plane), 1: v faces
     PetscScalar** q = comp == 0 ? a : c;
-    const double sx = comp == 0 ? 0.0 : 0.5, sy = comp == 0 ? 0.5 : 0.0;
-    auto at = [&](PetscInt i, PetscInt j) { return std::pair{g_.x0 + (static_cast<double>(i) + sx) * g_.dx, g_.y0 + (static_cast<double>(j) + sy) * g_.dy}; };
+    auto at = [&](PetscInt i, PetscInt j) { return comp == 0 ? std::pair{xu(i), yu(j)} : std::pair{xv(i), yv(j)}; };
     // A face this rank owns that is an unknown (u: i > 0, v: j > 0).
     auto valid = [&](PetscInt i, PetscInt j) {
       return i >= g_.xs && i < g_.xs + g_.xm && j >= g_.ys && j < g_.ys + g_.ym && (comp == 0 ? i > 0 : j > 0);
@@ -99,7 +98,9 @@ void ImmersedBodies::impose_sharp(const BodyOptions& b, const Pose& pose, const 
           }
           const auto [x2, y2] = at(i2, j2);
           const double u2 = distance(x2, y2) < 0.0 ? rigid(x2, y2) : static_cast<double>(q[j2][i2]);
-          sum += (vs + s * u2) / (1.0 + s);  // linear between the crossing (s h away) and the face beyond (h)
+          // linear between the crossing (a = s h_n from this face) and the face beyond (h_2 further)
+          const double a_n = s * std::hypot(xn - x, yn - y), h2 = std::hypot(x - x2, y - y2);
+          sum += vs + (u2 - vs) * a_n / (a_n + h2);
           ++count;
         }
         if (count > 0) updates.push_back({static_cast<double>(i), static_cast<double>(j), sum / count});

@@ -49,6 +49,26 @@ TEST(CfdForcedRoll, JungBoxAddedInertiaAndDampingCoarse) {
   EXPECT_LT(r.a44 / r.theory_a44, 1.5);
 }
 
+// 3. The sharp-interface forcing (bodies[].boundary: sharp, immersed_body_sharp.cpp) at 15 deg in
+//    the CI set-up of 2. Criterion: b44 within 20 % of the experiment's 0.519 (the issue's
+//    tolerance on the damping; the forced roll at the amplitude of the decay's release) and at
+//    least 1.2 times the smoothed inclusion's in the same set-up (the sharp bilges' eddy making:
+//    docs/validation/cfd.md, "Sharp-interface forcing": 0.46 against 0.31 at B/dx = 12 in the
+//    4.5 m tank, 0.45 against 0.34 at 24). a44 is not checked (the one-step spikes of faces that
+//    change sides scatter it: 0.109 to 0.146 over the grids at 10 deg). Measured: b44 = 0.4763
+//    (-8.2 % of the experiment) against the smoothed 0.3126; 1.9 s CPU each.
+TEST(CfdForcedRoll, SharpForcingRaisesTheBilgeDamping) {
+  ForcedRoll f;
+  f.half_width = 1.5;
+  f.fit_periods = 1;
+  f.amplitude_deg = 15.0;
+  const auto smoothed = run_forced_roll(f);
+  f.sharp = true;
+  const auto sharp = run_forced_roll(f);
+  EXPECT_NEAR(sharp.b44 / kJungLinearDamping, 1.0, 0.20);
+  EXPECT_GT(sharp.b44, 1.2 * smoothed.b44);
+}
+
 }  // namespace
 
 }  // namespace test_validation_cfd_forced_roll_test
