@@ -137,6 +137,16 @@ inline Decay measure_decay(std::span<const double> t, std::span<const double> y,
   return d;
 }
 
+/// The example's box (roll-decay-box-2d.yaml) upright on 64 x 32 cells, 0.5 s at max_dt 0.0025 s,
+/// sampled every 0.01 s: the at-rest case of the uniform and the stretched-grid tests.
+inline CaseOptions example_box_at_rest_case() {
+  auto c = body_case("roll-decay-box-2d.yaml", 64, 0.5);
+  c.bodies[0].roll0 = 0.0;
+  c.max_dt = 0.0025;
+  c.sample_interval = 0.01;
+  return c;
+}
+
 /// A floating box left at rest: how far its CG leaves y0 (max |z - y0|), the mean of z after t_late
 /// less y0 (the drift) and the largest |roll|.
 struct BoxAtRest {

@@ -64,10 +64,7 @@ using namespace capsize::cfd;
 using namespace capsize::cfd::testing;
 
 TEST(CfdFloatingBody, StaysAtDraft) {
-  auto c = body_case("roll-decay-box-2d.yaml", 64, 0.5);
-  c.bodies[0].roll0 = 0.0;
-  c.max_dt = 0.0025;
-  c.sample_interval = 0.01;
+  auto c = example_box_at_rest_case();
   const double draft = 0.1, y0 = 0.45;
   BoxAtRest r;
   ASSERT_NO_FATAL_FAILURE(run_box_at_rest(c, y0, 0.4, &r));

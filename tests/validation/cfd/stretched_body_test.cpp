@@ -33,10 +33,7 @@ using namespace capsize::cfd;
 using namespace capsize::cfd::testing;
 
 TEST(CfdStretchedBody, StaysAtDraft) {
-  auto c = body_case("roll-decay-box-2d.yaml", 64, 0.5);
-  c.bodies[0].roll0 = 0.0;
-  c.max_dt = 0.0025;
-  c.sample_interval = 0.01;
+  auto c = example_box_at_rest_case();
   c.stretch[0] = {1.0, 2.0};
   c.stretch[1] = {0.5, 2.0};
   ASSERT_TRUE(c.validate().empty()) << c.validate();
