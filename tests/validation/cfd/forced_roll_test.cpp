@@ -56,7 +56,12 @@ TEST(CfdForcedRoll, JungBoxAddedInertiaAndDampingCoarse) {
 //    docs/validation/cfd.md, "Sharp-interface forcing": 0.46 against 0.31 at B/dx = 12 in the
 //    4.5 m tank, 0.45 against 0.34 at 24). a44 is not checked (the one-step spikes of faces that
 //    change sides scatter it: 0.109 to 0.146 over the grids at 10 deg). Measured: b44 = 0.4763
-//    (-8.2 % of the experiment) against the smoothed 0.3126; 1.9 s CPU each.
+//    (-8.2 % of the experiment) against the smoothed 0.3126; 1.9 s CPU each. Caveat: this is the
+//    staircase volume form of the force (-sum grad p dV over the inside faces). A scratch
+//    estimator from the pressure sampled one cell out along the normal gave 0.270 here, and the
+//    volume form's buoyancy of the box held at 15 deg is +31 % at this grid (the inside faces take
+//    their fluid neighbours' pressure): which force is right is open (docs/validation/cfd.md,
+//    "Sharp-interface forcing"), so this pins the volume form's value, not the physics.
 TEST(CfdForcedRoll, SharpForcingRaisesTheBilgeDamping) {
   ForcedRoll f;
   f.half_width = 1.5;
