@@ -534,6 +534,8 @@ nlohmann::json to_json(const BodyOptions& b) {
           {"added_mass_surge_kg", b.added_mass[Dof::surge]},
           {"added_mass_pitch_kg_m2", b.added_mass[Dof::pitch]},
           {"added_mass_yaw_kg_m2", b.added_mass[Dof::yaw]},
+          {"coupling_sub_iterations", b.coupling_iterations},
+          {"boundary", b.sharp_boundary ? "sharp" : "smoothed"},
           {"settle_time_s", b.settle_time},
           {"settle_rate_per_s", b.settle_rate}};
 }
